@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.20)
+project(lumbricus VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Header-only dynamics of an earthworm-inspired multi-mode underwater robot")
+
+include(GNUInstallDirs)
+
+set(LUMBRICUS_IS_TOP_LEVEL OFF)
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(LUMBRICUS_IS_TOP_LEVEL ON)
+endif()
+
+option(LUMBRICUS_BUILD_TESTS "Build the lumbricus test suite" ${LUMBRICUS_IS_TOP_LEVEL})
+option(LUMBRICUS_BUILD_EXAMPLES "Build the lumbricus examples" ${LUMBRICUS_IS_TOP_LEVEL})
+option(LUMBRICUS_BUILD_BENCHMARKS "Build the lumbricus benchmarks" ${LUMBRICUS_IS_TOP_LEVEL})
+option(LUMBRICUS_INSTALL "Generate the lumbricus install rules" ${LUMBRICUS_IS_TOP_LEVEL})
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+
+add_library(lumbricus INTERFACE)
+add_library(lumbricus::lumbricus ALIAS lumbricus)
+target_compile_features(lumbricus INTERFACE cxx_std_20)
+target_include_directories(lumbricus INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(lumbricus INTERFACE Eigen3::Eigen Boost::headers)
+
+if(LUMBRICUS_IS_TOP_LEVEL)
+  # Warnings for the project's own targets only; never exported to consumers.
+  add_library(lumbricus_warnings INTERFACE)
+  target_compile_options(lumbricus_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
+                         -Wno-deprecated-declarations)
+  find_package(Threads REQUIRED)
+endif()
+
+if(LUMBRICUS_INSTALL)
+  include(CMakePackageConfigHelpers)
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(TARGETS lumbricus EXPORT lumbricusTargets)
+  install(EXPORT lumbricusTargets NAMESPACE lumbricus::
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/lumbricus)
+  configure_package_config_file(cmake/lumbricusConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/lumbricusConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/lumbricus)
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/lumbricusConfigVersion.cmake
+    COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lumbricusConfig.cmake
+                ${CMAKE_CURRENT_BINARY_DIR}/lumbricusConfigVersion.cmake
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/lumbricus)
+endif()
+
+if(LUMBRICUS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(LUMBRICUS_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(LUMBRICUS_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

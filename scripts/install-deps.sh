@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs the Debian packages lumbricus needs, and only those that are missing.
+# Idempotent: when everything is present it only runs dpkg queries (well under a second).
+# Usage: scripts/install-deps.sh [extra-package ...]
+set -euo pipefail
+packages=(cmake make g++ libeigen3-dev libboost-dev doctest-dev libbenchmark-dev "$@")
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if ((${#missing[@]})); then
+  echo "lumbricus: installing missing Debian packages: ${missing[*]}"
+  sudo_cmd=()
+  if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Builds and runs the whole lumbricus test suite (installs missing Debian packages first).
+# Usage: scripts/run-tests.sh [build-dir] [extra cmake args...]
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${1:-$root/build}"
+shift || true
+"$root/scripts/install-deps.sh"
+jobs="$(nproc)"
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE="${LUMBRICUS_BUILD_TYPE:-Release}" \
+  -DLUMBRICUS_BUILD_BENCHMARKS=ON -DLUMBRICUS_BUILD_EXAMPLES=ON -DLUMBRICUS_BUILD_TESTS=ON "$@"
+cmake --build "$build" --parallel "$jobs"
+ctest --test-dir "$build" --output-on-failure --parallel "$jobs"

@@ -1,0 +1,65 @@
+# lumbricus test suite: doctest, one main compiled once (an OBJECT library), one executable per
+# test source, every TEST_CASE registered with ctest individually.
+find_package(doctest REQUIRED)
+include(${doctest_DIR}/doctest.cmake)
+
+option(LUMBRICUS_SANITIZE "Build the tests with AddressSanitizer and UBSan" OFF)
+option(LUMBRICUS_PACKAGE_TESTS "Test the installed and add_subdirectory packages" ON)
+
+add_library(lumbricus_test_options INTERFACE)
+target_link_libraries(lumbricus_test_options INTERFACE lumbricus::lumbricus lumbricus_warnings
+                      doctest::doctest Threads::Threads)
+if(LUMBRICUS_SANITIZE)
+  target_compile_options(lumbricus_test_options INTERFACE -fsanitize=address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(lumbricus_test_options INTERFACE -fsanitize=address,undefined)
+  target_compile_definitions(lumbricus_test_options INTERFACE LUMBRICUS_SANITIZED=1)
+endif()
+
+add_library(lumbricus_test_main OBJECT test_main.cpp)
+target_link_libraries(lumbricus_test_main PUBLIC lumbricus_test_options)
+
+file(GLOB_RECURSE lumbricus_test_sources CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
+foreach(src IN LISTS lumbricus_test_sources)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE lumbricus_test_main lumbricus_test_options)
+  doctest_discover_tests(${name} TEST_PREFIX "${name}: "
+                         PROPERTIES ENVIRONMENT "LUMBRICUS_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}")
+endforeach()
+
+# Compile-fail tests: each source must fail to compile with the named static_assert message.
+# Format of the first line of each file: // expect: <regular expression>
+file(GLOB lumbricus_compile_fail_sources CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/*.cpp)
+foreach(src IN LISTS lumbricus_compile_fail_sources)
+  get_filename_component(name ${src} NAME_WE)
+  file(STRINGS ${src} first_line LIMIT_COUNT 1)
+  string(REGEX REPLACE "^// expect: " "" expected "${first_line}")
+  add_executable(compile_fail_${name} EXCLUDE_FROM_ALL ${src})
+  target_link_libraries(compile_fail_${name} PRIVATE lumbricus::lumbricus)
+  add_test(NAME "compile_fail: ${name}"
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target compile_fail_${name})
+  set_tests_properties("compile_fail: ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${expected}")
+endforeach()
+
+if(LUMBRICUS_PACKAGE_TESTS)
+  set(pkg ${CMAKE_CURRENT_BINARY_DIR}/package)
+  add_test(NAME "package: find_package consumer of the install tree"
+    COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${CMAKE_BINARY_DIR}
+            -DWORK=${pkg}/installed -DMODE=install
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
+  add_test(NAME "package: add_subdirectory consumer of the source tree"
+    COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${CMAKE_BINARY_DIR}
+            -DWORK=${pkg}/subdir -DMODE=subdir
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
+  add_test(NAME "package: consumer with a missing dependency fails in CMake"
+    COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${CMAKE_BINARY_DIR}
+            -DWORK=${pkg}/broken -DMODE=broken
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
+  set_tests_properties("package: consumer with a missing dependency fails in CMake" PROPERTIES
+    PASS_REGULAR_EXPRESSION "could not be found because dependency Eigen3 could not be found")
+  set_tests_properties("package: find_package consumer of the install tree"
+    "package: consumer with a missing dependency fails in CMake" PROPERTIES RESOURCE_LOCK install_tree)
+endif()

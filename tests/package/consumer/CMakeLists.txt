@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.20)
+project(lumbricus_consumer LANGUAGES CXX)
+find_package(lumbricus 0.1 CONFIG REQUIRED)
+add_executable(consumer ../consumer.cpp)
+target_link_libraries(consumer PRIVATE lumbricus::lumbricus)

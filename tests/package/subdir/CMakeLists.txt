@@ -1,0 +1,8 @@
+cmake_minimum_required(VERSION 3.20)
+project(lumbricus_subdir_consumer LANGUAGES CXX)
+add_subdirectory(${LUMBRICUS_SOURCE_DIR} lumbricus)
+if(LUMBRICUS_BUILD_TESTS OR LUMBRICUS_INSTALL)
+  message(FATAL_ERROR "tests/install must default OFF when lumbricus is not top level")
+endif()
+add_executable(consumer ../consumer.cpp)
+target_link_libraries(consumer PRIVATE lumbricus::lumbricus)
