@@ -29,7 +29,9 @@ if(LUMBRICUS_IS_TOP_LEVEL)
   # Warnings for the project's own targets only; never exported to consumers.
   add_library(lumbricus_warnings INTERFACE)
   target_compile_options(lumbricus_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
-                         -Wno-deprecated-declarations)
+                         -Wno-deprecated-declarations
+                         # GCC 12 false positives on copies of odeint steppers holding Eigen states
+                         -Wno-maybe-uninitialized)
   find_package(Threads REQUIRED)
 endif()
 

@@ -1,0 +1,98 @@
+#pragma once
+/// @file
+/// @brief Attitude kinematics: ZYX Euler angles and unit quaternions (body -> global).
+///
+/// Conventions (SNAME/Fossen): the global frame E-xi eta zeta is north-east-down (zeta down),
+/// the body frame G-xyz has x forward, y starboard, z down. R maps body-frame vectors to the
+/// global frame: v_global = R * v_body.
+
+#include <lumbricus/core/types.hpp>
+
+namespace lumbricus {
+
+/// @brief Rotation matrix R = Rz(psi) Ry(theta) Rx(phi), body -> global.
+/// @param phi roll [rad], @param theta pitch (nose up positive) [rad], @param psi yaw [rad]
+template <class Scalar>
+Matrix3<Scalar> rotation_zyx(const Scalar& phi, const Scalar& theta, const Scalar& psi) {
+  using std::cos;
+  using std::sin;
+  const Scalar cf = cos(phi), sf = sin(phi), ct = cos(theta), st = sin(theta), cp = cos(psi),
+               sp = sin(psi);
+  Matrix3<Scalar> R;
+  R << cp * ct, -sp * cf + cp * st * sf, sp * sf + cp * cf * st,  //
+      sp * ct, cp * cf + sf * st * sp, -cp * sf + st * sp * cf,   //
+      -st, ct * sf, ct * cf;
+  return R;
+}
+
+/// @brief Euler-rate matrix T(phi, theta): [phi_dot theta_dot psi_dot]^T = T * [p q r]^T.
+/// Singular at theta = +-90 deg (cos(theta) = 0); callers check `cos(theta)` first.
+template <class Scalar>
+Matrix3<Scalar> euler_rate_matrix(const Scalar& phi, const Scalar& theta) {
+  using std::cos;
+  using std::sin;
+  using std::tan;
+  const Scalar cf = cos(phi), sf = sin(phi), ct = cos(theta), tt = tan(theta);
+  Matrix3<Scalar> T;
+  T << Scalar(1), sf * tt, cf * tt,  //
+      Scalar(0), cf, -sf,            //
+      Scalar(0), sf / ct, cf / ct;
+  return T;
+}
+
+/// @brief Rotation matrix (body -> global) of the unit quaternion q = [qw qx qy qz].
+/// Class invariant expected from callers: |q| = 1 (the matrix is computed from q / |q|).
+template <class Scalar>
+Matrix3<Scalar> rotation_quaternion(const Vector4<Scalar>& q_in) {
+  using std::sqrt;
+  const Scalar n = sqrt(q_in.squaredNorm());
+  const Scalar w = q_in(0) / n, x = q_in(1) / n, y = q_in(2) / n, z = q_in(3) / n;
+  Matrix3<Scalar> R;
+  R << 1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w),  //
+      2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w),   //
+      2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y);
+  return R;
+}
+
+/// @brief Quaternion rate q_dot = 1/2 q (x) [0, omega] for body angular velocity omega [rad/s].
+template <class Scalar>
+Vector4<Scalar> quaternion_rate(const Vector4<Scalar>& q, const Vector3<Scalar>& omega) {
+  const Scalar h(0.5);
+  Vector4<Scalar> d;
+  d << -h * (q(1) * omega(0) + q(2) * omega(1) + q(3) * omega(2)),
+      h * (q(0) * omega(0) + q(2) * omega(2) - q(3) * omega(1)),
+      h * (q(0) * omega(1) + q(3) * omega(0) - q(1) * omega(2)),
+      h * (q(0) * omega(2) + q(1) * omega(1) - q(2) * omega(0));
+  return d;
+}
+
+/// @brief Unit quaternion [qw qx qy qz] of the ZYX Euler angles (phi, theta, psi) [rad].
+template <class Scalar>
+Vector4<Scalar> quaternion_from_euler(const Scalar& phi, const Scalar& theta, const Scalar& psi) {
+  using std::cos;
+  using std::sin;
+  const Scalar h(0.5);
+  const Scalar cf = cos(h * phi), sf = sin(h * phi), ct = cos(h * theta), st = sin(h * theta),
+               cp = cos(h * psi), sp = sin(h * psi);
+  Vector4<Scalar> q;
+  q << cf * ct * cp + sf * st * sp, sf * ct * cp - cf * st * sp, cf * st * cp + sf * ct * sp,
+      cf * ct * sp - sf * st * cp;
+  return q;
+}
+
+/// @brief ZYX Euler angles [phi theta psi] [rad] of a unit quaternion [qw qx qy qz].
+template <class Scalar>
+Vector3<Scalar> euler_from_quaternion(const Vector4<Scalar>& q) {
+  using std::asin;
+  using std::atan2;
+  using std::sqrt;
+  const Matrix3<Scalar> R = rotation_quaternion(q);
+  Scalar s = -R(2, 0);
+  if (s > Scalar(1)) s = Scalar(1);
+  if (s < Scalar(-1)) s = Scalar(-1);
+  Vector3<Scalar> e;
+  e << atan2(R(2, 1), R(2, 2)), asin(s), atan2(R(1, 0), R(0, 0));
+  return e;
+}
+
+}  // namespace lumbricus

@@ -1,0 +1,16 @@
+#pragma once
+/// @file
+/// @brief Module umbrella: the in-pipe peristaltic gait (design.md section 5): gait policy and
+/// value, Eq. (11), the schedule, servo profiles, the time-resolved kinematics, the belt-arc
+/// segment geometry, the anchoring check, the pipe crawler and the paper's crawling numbers.
+
+#include <lumbricus/gait/anchoring.hpp>
+#include <lumbricus/gait/fang2021_gait.hpp>
+#include <lumbricus/gait/gait.hpp>
+#include <lumbricus/gait/kinematics.hpp>
+#include <lumbricus/gait/pipe_crawler.hpp>
+#include <lumbricus/gait/schedule.hpp>
+#include <lumbricus/gait/segment_geometry.hpp>
+#include <lumbricus/gait/segment_state.hpp>
+#include <lumbricus/gait/servo_profile.hpp>
+#include <lumbricus/gait/speed.hpp>

@@ -1,0 +1,11 @@
+#pragma once
+/// @file
+/// @brief lumbricus: dynamics of an earthworm-inspired multi-mode underwater robot.
+/// The umbrella header: every module except optional adapters.
+#include <lumbricus/core/error.hpp>
+#include <lumbricus/core/rotation.hpp>
+#include <lumbricus/core/types.hpp>
+#include <lumbricus/integration.hpp>
+#include <lumbricus/models.hpp>
+#include <lumbricus/presets/fang2021.hpp>
+#include <lumbricus/vehicle.hpp>

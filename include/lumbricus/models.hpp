@@ -1,0 +1,4 @@
+#pragma once
+/// @file
+/// @brief Module umbrella: the swimming models.
+#include <lumbricus/models/swimming_model.hpp>

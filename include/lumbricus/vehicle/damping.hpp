@@ -1,0 +1,139 @@
+#pragma once
+/// @file
+/// @brief Viscous damping with every coefficient of the paper's Eq. (3) and Eq. (8), by name.
+
+#include <array>
+#include <string>
+#include <string_view>
+
+#include <lumbricus/core/error.hpp>
+#include <lumbricus/core/types.hpp>
+
+namespace lumbricus {
+
+/// @brief Viscous (damping) coefficients, stored positive where they damp, in the paper's names.
+///
+/// The damping load on the body is -d(nu_r), with nu_r = [u v w p q r] the body velocity
+/// relative to the water and
+///
+///     X: X_u u + X_uu u|u| + X_vv v^2 + X_rr r^2 + X_vr v r
+///     Y: Y_v v + Y_r r + Y_v|v| v|v| + Y_r|r| r|r| + Y_v|r| v|r|
+///     Z: Z_w w + Z_|w| |w| + Z_q q + Z_w|w| w|w| + Z_ww w^2 + Z_w|q| w|q| + Z_q|q| q|q|
+///     K: K_p p + K_p|p| p|p|
+///     M: M_w w + M_|w| |w| + M_q q + M_w|w| w|w| + M_ww w^2 + M_w|q| w|q| + M_q|q| q|q|
+///     N: N_v v + N_r r + N_v|v| v|v| + N_r|r| r|r| + N_v|r| v|r|
+///
+/// @note Eq. (3) and Eq. (8) of the paper. The paper writes the surge drag as X_uu u^2; the
+/// library uses the odd extension X_uu u|u| so that reverse motion is damped too (the same
+/// value of X_uu gives the paper's result for u >= 0). The cross terms X_vv v^2, X_rr r^2,
+/// Z_ww w^2, Z_|w| |w| (and M's) are kept exactly as the paper writes them.
+///
+/// Validation: the coefficients of a DOF on its own velocity (X_u, X_uu, Y_v, Y_v|v|, Z_w,
+/// Z_w|w|, K_p, K_p|p|, M_q, M_q|q|, N_r, N_r|r|) must be >= 0: with all cross terms zero the
+/// damping is then passive, nu^T d(nu) >= 0. Cross-coupling coefficients have no sign rule
+/// (their sign depends on the hull), only finiteness.
+template <class Scalar>
+struct Damping {
+  // Surge [N s/m], [N s^2/m^2], [N s^2 / rad^2], [N s^2/(m rad)]
+  Scalar X_u{0}, X_uu{0}, X_vv{0}, X_rr{0}, X_vr{0};
+  // Sway
+  Scalar Y_v{0}, Y_r{0}, Y_v_absv{0}, Y_r_absr{0}, Y_v_absr{0};
+  // Heave
+  Scalar Z_w{0}, Z_absw{0}, Z_q{0}, Z_w_absw{0}, Z_ww{0}, Z_w_absq{0}, Z_q_absq{0};
+  // Roll [N m s/rad], [N m s^2/rad^2]
+  Scalar K_p{0}, K_p_absp{0};
+  // Pitch
+  Scalar M_w{0}, M_absw{0}, M_q{0}, M_w_absw{0}, M_ww{0}, M_w_absq{0}, M_q_absq{0};
+  // Yaw
+  Scalar N_v{0}, N_r{0}, N_v_absv{0}, N_r_absr{0}, N_v_absr{0};
+
+  /// @brief The damping vector d(nu_r) = D(nu_r) nu_r [N, N m]; the load is -d(nu_r).
+  [[nodiscard]] Vector6<Scalar> force(const Vector6<Scalar>& nu) const {
+    using std::abs;
+    const Scalar u = nu(0), v = nu(1), w = nu(2), p = nu(3), q = nu(4), r = nu(5);
+    const Scalar au = abs(u), av = abs(v), aw = abs(w), ap = abs(p), aq = abs(q), ar = abs(r);
+    Vector6<Scalar> d;
+    d(0) = X_u * u + X_uu * u * au + X_vv * v * v + X_rr * r * r + X_vr * v * r;
+    d(1) = Y_v * v + Y_r * r + Y_v_absv * v * av + Y_r_absr * r * ar + Y_v_absr * v * ar;
+    d(2) = Z_w * w + Z_absw * aw + Z_q * q + Z_w_absw * w * aw + Z_ww * w * w +
+           Z_w_absq * w * aq + Z_q_absq * q * aq;
+    d(3) = K_p * p + K_p_absp * p * ap;
+    d(4) = M_w * w + M_absw * aw + M_q * q + M_w_absw * w * aw + M_ww * w * w +
+           M_w_absq * w * aq + M_q_absq * q * aq;
+    d(5) = N_v * v + N_r * r + N_v_absv * v * av + N_r_absr * r * ar + N_v_absr * v * ar;
+    return d;
+  }
+
+  /// @brief Sets a coefficient by its paper name ("X_uu", "Y_v|v|", "Z_|w|", "M_q|q|", ...,
+  /// also accepted: "X_u|u|" for X_uu) and returns *this; validates the result.
+  /// @throws invalid_parameter for an unknown name or a value breaking the sign rule.
+  Damping& set(std::string_view name, const Scalar& value) {
+    Scalar* slot = find(name);
+    if (!slot) throw invalid_parameter(name, "is not a damping coefficient of Eq. (3)/(8)");
+    *slot = value;
+    validate();
+    return *this;
+  }
+  /// @brief The coefficient with the given paper name. @throws invalid_parameter if unknown.
+  [[nodiscard]] Scalar get(std::string_view name) const {
+    const Scalar* slot = const_cast<Damping*>(this)->find(name);
+    if (!slot) throw invalid_parameter(name, "is not a damping coefficient of Eq. (3)/(8)");
+    return *slot;
+  }
+
+  /// @brief Checks finiteness of all and non-negativity of the direct (own-DOF) coefficients.
+  void validate() const {
+    for (const auto& e : table()) detail::require_finite(this->*(e.member), e.name);
+    for (const auto& e : table())
+      if (e.direct) detail::require_non_negative(this->*(e.member), e.name);
+  }
+
+  /// @brief The same coefficients in another scalar type.
+  template <class Other>
+  [[nodiscard]] Damping<Other> cast() const {
+    Damping<Other> o;
+    const auto& src = table();
+    const auto& dst = Damping<Other>::table();
+    for (std::size_t i = 0; i < src.size(); ++i) o.*(dst[i].member) = Other(this->*(src[i].member));
+    return o;
+  }
+
+  /// One entry of the name table: paper name, member, whether it is a direct (own-DOF) term.
+  struct Entry {
+    std::string_view name;
+    Scalar Damping::*member;
+    bool direct;
+  };
+  /// @brief Every coefficient with its paper name.
+  static const std::array<Entry, 31>& table() {
+    static const std::array<Entry, 31> t{{
+        {"X_u", &Damping::X_u, true},          {"X_uu", &Damping::X_uu, true},
+        {"X_vv", &Damping::X_vv, false},       {"X_rr", &Damping::X_rr, false},
+        {"X_vr", &Damping::X_vr, false},       {"Y_v", &Damping::Y_v, true},
+        {"Y_r", &Damping::Y_r, false},         {"Y_v|v|", &Damping::Y_v_absv, true},
+        {"Y_r|r|", &Damping::Y_r_absr, false}, {"Y_v|r|", &Damping::Y_v_absr, false},
+        {"Z_w", &Damping::Z_w, true},          {"Z_|w|", &Damping::Z_absw, false},
+        {"Z_q", &Damping::Z_q, false},         {"Z_w|w|", &Damping::Z_w_absw, true},
+        {"Z_ww", &Damping::Z_ww, false},       {"Z_w|q|", &Damping::Z_w_absq, false},
+        {"Z_q|q|", &Damping::Z_q_absq, false}, {"K_p", &Damping::K_p, true},
+        {"K_p|p|", &Damping::K_p_absp, true},  {"M_w", &Damping::M_w, false},
+        {"M_|w|", &Damping::M_absw, false},    {"M_q", &Damping::M_q, true},
+        {"M_w|w|", &Damping::M_w_absw, false}, {"M_ww", &Damping::M_ww, false},
+        {"M_w|q|", &Damping::M_w_absq, false}, {"M_q|q|", &Damping::M_q_absq, true},
+        {"N_v", &Damping::N_v, false},         {"N_r", &Damping::N_r, true},
+        {"N_v|v|", &Damping::N_v_absv, false}, {"N_r|r|", &Damping::N_r_absr, true},
+        {"N_v|r|", &Damping::N_v_absr, false},
+    }};
+    return t;
+  }
+
+private:
+  Scalar* find(std::string_view name) {
+    if (name == "X_u|u|") name = "X_uu";
+    for (const auto& e : table())
+      if (e.name == name) return &(this->*(e.member));
+    return nullptr;
+  }
+};
+
+}  // namespace lumbricus

@@ -1,0 +1,99 @@
+#pragma once
+/// @file
+/// @brief Rigid-body mass properties: mass, inertia about the centre of gravity, CG offset.
+
+#include <Eigen/Eigenvalues>
+#include <lumbricus/core/error.hpp>
+#include <lumbricus/core/types.hpp>
+#include <lumbricus/vehicle/coriolis.hpp>
+
+namespace lumbricus {
+
+namespace detail {
+/// Throws unless M is symmetric (relative tolerance 1e-9) and positive definite.
+template <class Scalar, int N>
+void require_spd(const Eigen::Matrix<Scalar, N, N>& M, std::string_view parameter,
+                 bool allow_semidefinite = false) {
+  Eigen::Matrix<double, N, N> Md;
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) {
+      Md(i, j) = value_of(M(i, j));
+      require_finite(Md(i, j), parameter);
+    }
+  const double scale = Md.cwiseAbs().maxCoeff();
+  if ((Md - Md.transpose()).cwiseAbs().maxCoeff() > 1e-9 * (scale > 0 ? scale : 1.0))
+    throw invalid_parameter(parameter, "must be symmetric");
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> es(Md);
+  const double lmin = es.eigenvalues().minCoeff();
+  if (allow_semidefinite ? (lmin < -1e-12 * (scale > 0 ? scale : 1.0)) : !(lmin > 0.0))
+    throw invalid_parameter(parameter, std::string("must be symmetric positive ") +
+                                           (allow_semidefinite ? "semi-definite" : "definite") +
+                                           " (smallest eigenvalue " + to_string_value(lmin) +
+                                           ")");
+}
+}  // namespace detail
+
+/// @brief Mass properties of the rigid body, body frame G-xyz (x forward, y starboard, z down).
+///
+/// Class invariant: mass > 0, inertia_cg symmetric positive definite and satisfying the
+/// triangle inequality of principal moments, every value finite (checked at construction).
+template <class Scalar>
+class RigidBody {
+public:
+  /// @param mass m [kg]
+  /// @param inertia_cg inertia tensor about the centre of gravity, body axes [kg m^2]
+  /// @param r_g centre of gravity relative to the body-frame origin [m] (0 in the paper)
+  RigidBody(const Scalar& mass, const Matrix3<Scalar>& inertia_cg,
+            const Vector3<Scalar>& r_g = Vector3<Scalar>::Zero())
+      : m_(mass), Ig_(inertia_cg), rg_(r_g) {
+    detail::require_positive(m_, "mass");
+    for (int i = 0; i < 3; ++i) detail::require_finite(rg_(i), "r_g");
+    detail::require_spd<Scalar, 3>(Ig_, "inertia");
+    const double Ix = detail::value_of(Ig_(0, 0)), Iy = detail::value_of(Ig_(1, 1)),
+                 Iz = detail::value_of(Ig_(2, 2));
+    const double tol = 1e-12 * (Ix + Iy + Iz);
+    if (Ix + Iy < Iz - tol || Iy + Iz < Ix - tol || Iz + Ix < Iy - tol)
+      throw invalid_parameter("inertia", "diagonal moments must satisfy the triangle inequality "
+                                         "Ix + Iy >= Iz (and cyclic)");
+    const Matrix3<Scalar> S = skew<Scalar>(rg_);
+    M_.setZero();
+    M_.template topLeftCorner<3, 3>() = m_ * Matrix3<Scalar>::Identity();
+    M_.template topRightCorner<3, 3>() = -m_ * S;
+    M_.template bottomLeftCorner<3, 3>() = m_ * S;
+    M_.template bottomRightCorner<3, 3>() = Ig_ - m_ * S * S;
+  }
+
+  /// @brief Principal-axes body: diagonal inertia (Ix, Iy, Iz) about the CG [kg m^2].
+  static RigidBody principal(const Scalar& mass, const Scalar& Ix, const Scalar& Iy,
+                             const Scalar& Iz, const Vector3<Scalar>& r_g = Vector3<Scalar>::Zero()) {
+    for (auto [v, n] : {std::pair{Ix, "Ix"}, std::pair{Iy, "Iy"}, std::pair{Iz, "Iz"}})
+      detail::require_positive(v, n);
+    return RigidBody(mass, Vector3<Scalar>(Ix, Iy, Iz).asDiagonal().toDenseMatrix(), r_g);
+  }
+
+  /// @brief Mass m [kg].
+  [[nodiscard]] const Scalar& mass() const { return m_; }
+  /// @brief Inertia tensor about the CG, body axes [kg m^2].
+  [[nodiscard]] const Matrix3<Scalar>& inertia_cg() const { return Ig_; }
+  /// @brief Centre of gravity in the body frame [m].
+  [[nodiscard]] const Vector3<Scalar>& r_g() const { return rg_; }
+  /// @brief Rigid-body mass matrix M_RB about the body origin (Fossen 2011, Eq. 3.44).
+  [[nodiscard]] const Matrix6<Scalar>& mass_matrix() const { return M_; }
+  /// @brief Rigid-body Coriolis-centripetal matrix C_RB(nu) (Kirchhoff form of M_RB).
+  [[nodiscard]] Matrix6<Scalar> coriolis(const Vector6<Scalar>& nu) const {
+    return coriolis_matrix<Scalar>(M_, nu);
+  }
+  /// @brief The same rigid body in another scalar type (e.g. an autodiff scalar).
+  template <class Other>
+  [[nodiscard]] RigidBody<Other> cast() const {
+    return RigidBody<Other>(Other(m_), Ig_.template cast<Other>(), rg_.template cast<Other>());
+  }
+
+private:
+  Scalar m_;
+  Matrix3<Scalar> Ig_;
+  Vector3<Scalar> rg_;
+  Matrix6<Scalar> M_;
+};
+
+}  // namespace lumbricus
