@@ -67,11 +67,14 @@ struct Damping {
   /// @brief Sets a coefficient by its paper name ("X_uu", "Y_v|v|", "Z_|w|", "M_q|q|", ...,
   /// also accepted: "X_u|u|" for X_uu) and returns *this; validates the result.
   /// @throws invalid_parameter for an unknown name or a value breaking the sign rule.
+  /// On an error *this is left unchanged.
   Damping& set(std::string_view name, const Scalar& value) {
-    Scalar* slot = find(name);
+    Damping copy = *this;
+    Scalar* slot = copy.find(name);
     if (!slot) throw invalid_parameter(name, "is not a damping coefficient of Eq. (3)/(8)");
     *slot = value;
-    validate();
+    copy.validate();
+    *this = copy;
     return *this;
   }
   /// @brief The coefficient with the given paper name. @throws invalid_parameter if unknown.

@@ -1,0 +1,343 @@
+// Vehicle physics: rigid body, added mass (Lamb), Coriolis, damping, restoring, current,
+// thrusters, validation, and the fang2021 preset.
+#include <doctest/doctest.h>
+
+#include <lumbricus/presets/fang2021.hpp>
+#include <lumbricus/vehicle.hpp>
+#include <random>
+
+using namespace lumbricus;
+using doctest::Approx;
+
+namespace {
+Vector6<double> random_vector(std::mt19937& g, double scale = 1.0) {
+  std::uniform_real_distribution<double> d(-scale, scale);
+  Vector6<double> v;
+  for (int i = 0; i < 6; ++i) v(i) = d(g);
+  return v;
+}
+Matrix6<double> random_spd(std::mt19937& g) {
+  Matrix6<double> A;
+  std::uniform_real_distribution<double> d(-1, 1);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) A(i, j) = d(g);
+  return A * A.transpose() + Matrix6<double>::Identity();
+}
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const invalid_parameter& e) {
+    return e.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+TEST_CASE("Lamb's prolate-spheroid coefficients against the classical table") {
+  // Lamb, Hydrodynamics (1932) §373: a/b, k1, k2, k' (three decimals).
+  struct Row {
+    double ratio, k1, k2, kp;
+  };
+  const Row table[] = {{1.0, 0.500, 0.500, 0.000}, {2.0, 0.210, 0.704, 0.240},
+                       {3.99, 0.082, 0.860, 0.608}, {6.01, 0.045, 0.918, 0.764},
+                       {8.01, 0.029, 0.945, 0.840}, {9.97, 0.021, 0.960, 0.883}};
+  for (const Row& r : table) {
+    CAPTURE(r.ratio);
+    const auto c = lamb_coefficients(r.ratio, 1.0);
+    CHECK(std::abs(c.k1 - r.k1) < 1.5e-3);
+    CHECK(std::abs(c.k2 - r.k2) < 1.5e-3);
+    CHECK(std::abs(c.k_prime - r.kp) < 1.5e-3);
+    CHECK(c.alpha0 + 2 * c.beta0 == Approx(2.0).epsilon(1e-13));
+  }
+}
+
+TEST_CASE("Lamb coefficients: identity, sphere limit and continuity across the series switch") {
+  for (double ratio : {1.0, 1.0000001, 1.001, 1.1, 1.5, 3.0, 12.76, 100.0, 1e4}) {
+    const auto c = lamb_coefficients(ratio, 1.0);
+    CAPTURE(ratio);
+    CHECK(c.alpha0 + 2 * c.beta0 == Approx(2.0).epsilon(1e-12));
+    CHECK(c.k1 > 0);
+    CHECK(c.k2 >= 0.5 - 1e-12);
+    CHECK(c.k_prime >= 0);
+    CHECK(c.k_prime <= 1.0);
+  }
+  const auto s = lamb_coefficients(1.0, 1.0);
+  CHECK(s.k1 == Approx(0.5).epsilon(1e-15));
+  CHECK(s.k2 == Approx(0.5).epsilon(1e-15));
+  CHECK(s.k_prime == 0.0);
+  // Near the sphere k' ~ e^4 / 6.
+  const auto n = lamb_coefficients(1.0 / std::sqrt(1 - 1e-4), 1.0);  // e^2 = 1e-4
+  CHECK(n.k_prime == Approx(1e-8 / 6).epsilon(1e-3));
+  // The series (e < 0.5) and the closed form (e >= 0.5) agree where they meet.
+  const double r_switch = 1.0 / std::sqrt(1 - 0.25);
+  const auto lo = lamb_coefficients(r_switch * (1 - 1e-9), 1.0);
+  const auto hi = lamb_coefficients(r_switch * (1 + 1e-9), 1.0);
+  CHECK(lo.k1 == Approx(hi.k1).epsilon(1e-7));
+  CHECK(lo.k2 == Approx(hi.k2).epsilon(1e-7));
+  CHECK(lo.k_prime == Approx(hi.k_prime).epsilon(1e-6));
+  // Slender limit: k1 -> 0, k2 -> 1, k' -> 1.
+  const auto sl = lamb_coefficients(1e6, 1.0);
+  CHECK(sl.k1 < 1e-9);
+  CHECK(sl.k2 == Approx(1.0).epsilon(1e-9));
+  CHECK(sl.k_prime == Approx(1.0).epsilon(1e-6));
+}
+
+TEST_CASE("fang2021 preset: added mass, damping and thrusters as in the design") {
+  const auto v = presets::fang2021<double>();
+  const auto c = lamb_coefficients(0.67, 0.0525);
+  CHECK(c.k1 == Approx(0.0140840).epsilon(1e-5));
+  CHECK(c.k2 == Approx(0.972604).epsilon(1e-6));
+  CHECK(c.k_prime == Approx(0.919223).epsilon(1e-6));
+  CHECK(v.added_mass().lambda(1, 1) == Approx(0.0780535).epsilon(1e-6));
+  CHECK(v.added_mass().lambda(2, 2) == Approx(5.390170).epsilon(1e-6));
+  CHECK(v.added_mass().lambda(3, 3) == Approx(5.390170).epsilon(1e-6));
+  CHECK(v.added_mass().lambda(4, 4) == 0.0);
+  CHECK(v.added_mass().lambda(6, 6) == Approx(0.460178).epsilon(1e-6));
+  CHECK(v.added_mass().lambda(5, 5) == Approx(0.460178).epsilon(1e-6));
+  CHECK(v.rigid_body().mass() == 5.542);
+  CHECK(v.mass_matrix()(5, 5) == Approx(0.685918 + 0.460178).epsilon(1e-6));
+  const auto& d = v.damping();
+  CHECK(d.X_uu == Approx(0.6 / (0.374 * 0.374)));
+  CHECK(d.Z_w_absw == Approx(2.0 / (0.234 * 0.234)));
+  CHECK(d.Y_v_absv == d.Z_w_absw);
+  const double r = 2 * 1.079 / 1.733;
+  CHECK(d.N_r_absr == Approx(15 * 0.0725 / (r * r)));
+  CHECK(d.M_q_absq == d.N_r_absr);
+  CHECK(d.K_p == 0.01);
+  CHECK(d.get("X_vv") == 0.0);
+  CHECK(v.restoring().weight == v.restoring().buoyancy);
+  // Float preset agrees.
+  const auto f = presets::fang2021<float>();
+  CHECK(f.added_mass().lambda(2, 2) == Approx(5.390170).epsilon(1e-5));
+}
+
+TEST_CASE("general Coriolis formula reproduces the paper's expanded inertial terms (Eq. 3, 8)") {
+  std::mt19937 g(20211);
+  const auto v = presets::fang2021<double>();
+  // A general diagonal added mass with distinct lambdas, so that every term is visible.
+  Vector6<double> lam;
+  lam << 0.3, 2.1, 3.7, 0.05, 0.9, 1.3;
+  const auto ma = AddedMass<double>::diagonal(lam);
+  const double l11 = lam(0), l22 = lam(1), l33 = lam(2), l44 = lam(3), l55 = lam(4),
+               l66 = lam(5);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Vector6<double> nu = random_vector(g, 2.0);
+    const double u = nu(0), vv = nu(1), w = nu(2), p = nu(3), q = nu(4), r = nu(5);
+    const Vector6<double> load = -ma.coriolis(nu) * nu;  // the added-mass inertial load
+    CHECK(load(0) == Approx(-l33 * w * q + l22 * vv * r));                 // X_I
+    CHECK(load(1) == Approx(-l11 * u * r + l33 * w * p));                  // Y_I
+    CHECK(load(2) == Approx(l11 * u * q - l22 * vv * p));                  // Z_I
+    CHECK(load(4) == Approx((l33 - l11) * u * w + (l66 - l44) * p * r));   // M_I
+    CHECK(load(5) == Approx((l11 - l22) * u * vv + (l44 - l55) * p * q));  // N_I
+    // Rigid body at the CG: m(u_dot - r v + q w) etc., i.e. C_RB nu = m (omega x v) ...
+    const Vector6<double> crb = v.rigid_body().coriolis(nu) * nu;
+    const double m = 5.542;
+    CHECK(crb(0) == Approx(m * (q * w - r * vv)));  // ma_x = m(u_dot - r v + q w)
+    CHECK(crb(1) == Approx(m * (r * u - p * w)));   // ma_y = m(v_dot + r u - p w)
+    CHECK(crb(2) == Approx(m * (p * vv - q * u)));  // ma_z = m(w_dot - q u + p v)
+    CHECK(coriolis_force<double>(ma.matrix(), nu).isApprox(ma.coriolis(nu) * nu, 1e-12));
+  }
+}
+
+TEST_CASE("Coriolis matrices are skew-symmetric: nu^T C(nu) nu = 0 for any SPD mass") {
+  std::mt19937 g(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Matrix6<double> M = random_spd(g);
+    const Vector6<double> nu = random_vector(g, 3.0);
+    const Matrix6<double> C = coriolis_matrix<double>(M, nu);
+    CHECK((C + C.transpose()).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK(std::abs(nu.dot(C * nu)) < 1e-10);
+  }
+  const auto v = presets::fang2021<double>();
+  const Vector6<double> nu = random_vector(g);
+  const Matrix6<double> C = v.rigid_body().coriolis(nu) + v.added_mass().coriolis(nu);
+  CHECK((C + C.transpose()).cwiseAbs().maxCoeff() < 1e-12);
+}
+
+TEST_CASE("Munk moment of the slender body is destabilising") {
+  const auto v = presets::fang2021<double>();
+  Vector6<double> nu = Vector6<double>::Zero();
+  nu(0) = 1.0;   // forward
+  nu(1) = 0.1;   // drifting to starboard: velocity 5.7 deg right of the nose
+  const Vector6<double> load = -v.added_mass().coriolis(nu) * nu;
+  const double l11 = v.added_mass().lambda(1, 1), l22 = v.added_mass().lambda(2, 2);
+  CHECK(load(5) == Approx((l11 - l22) * 1.0 * 0.1));
+  // N < 0 turns the nose to port, away from the velocity: the sideslip angle grows.
+  CHECK(load(5) < 0);
+  nu(1) = -0.1;
+  CHECK((-v.added_mass().coriolis(nu) * nu)(5) > 0);
+}
+
+TEST_CASE("damping power is non-negative and the odd extension damps reverse motion") {
+  std::mt19937 g(3);
+  const auto d = presets::fang2021_damping<double>();
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vector6<double> nu = random_vector(g, 3.0);
+    CHECK(nu.dot(d.force(nu)) >= 0.0);
+  }
+  Damping<double> r;
+  std::uniform_real_distribution<double> pos(0, 5);
+  r.X_u = pos(g); r.X_uu = pos(g); r.Y_v = pos(g); r.Y_v_absv = pos(g); r.Z_w = pos(g);
+  r.Z_w_absw = pos(g); r.K_p = pos(g); r.K_p_absp = pos(g); r.M_q = pos(g); r.M_q_absq = pos(g);
+  r.N_r = pos(g); r.N_r_absr = pos(g);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vector6<double> nu = random_vector(g, 3.0);
+    CHECK(nu.dot(r.force(nu)) >= 0.0);
+  }
+  Vector6<double> fwd = Vector6<double>::Zero(), rev = Vector6<double>::Zero();
+  fwd(0) = 0.5;
+  rev(0) = -0.5;
+  CHECK(d.force(fwd)(0) == Approx(d.X_uu * 0.25));
+  CHECK(d.force(rev)(0) == Approx(-d.X_uu * 0.25));  // u|u|, not u^2
+  // Every paper term in its place (Eq. 3 / Eq. 8), one coefficient at a time.
+  Vector6<double> nu;
+  nu << 0.3, -0.4, 0.5, 0.2, -0.6, 0.7;
+  const double u = 0.3, v = -0.4, w = 0.5, p = 0.2, q = -0.6, rr = 0.7;
+  struct Term {
+    const char* name;
+    int row;
+    double value;
+  };
+  const Term terms[] = {
+      {"X_vv", 0, v * v},      {"X_rr", 0, rr * rr},        {"X_vr", 0, v * rr},
+      {"Y_r", 1, rr},          {"Y_r|r|", 1, rr * std::abs(rr)}, {"Y_v|r|", 1, v * std::abs(rr)},
+      {"Z_|w|", 2, std::abs(w)}, {"Z_q", 2, q},             {"Z_ww", 2, w * w},
+      {"Z_w|q|", 2, w * std::abs(q)}, {"Z_q|q|", 2, q * std::abs(q)}, {"K_p|p|", 3, p * std::abs(p)},
+      {"M_w", 4, w},           {"M_|w|", 4, std::abs(w)},   {"M_w|w|", 4, w * std::abs(w)},
+      {"M_ww", 4, w * w},      {"M_w|q|", 4, w * std::abs(q)}, {"N_v", 5, v},
+      {"N_v|v|", 5, v * std::abs(v)}, {"N_v|r|", 5, v * std::abs(rr)}, {"X_u", 0, u}};
+  for (const Term& t : terms) {
+    CAPTURE(t.name);
+    Damping<double> one;
+    one.set(t.name, 2.0);
+    const Vector6<double> f = one.force(nu);
+    for (int i = 0; i < 6; ++i) CHECK(f(i) == Approx(i == t.row ? 2.0 * t.value : 0.0));
+  }
+}
+
+TEST_CASE("restoring vector: hand-computed cases with CG/CB offsets, Euler and matrix forms") {
+  Restoring<double> g;
+  g.weight = 50.0;
+  g.buoyancy = 54.0;
+  g.r_g = Vector3<double>(0.0, 0.0, 0.02);  // CG 2 cm below the origin
+  g.r_b = Vector3<double>(0.0, 0.0, 0.0);
+  // Level, 4 N positively buoyant: g(2) = -(W - B) = 4, so the load -g pushes the body up
+  // (z points down).
+  const Vector6<double> g0 = g.vector(Matrix3<double>::Identity());
+  CHECK(g0(2) == Approx(4.0));
+  CHECK(g0.tail<3>().norm() < 1e-15);
+  // Rolled by phi: the low CG gives a righting moment K = -g(3) = -zg W sin(phi).
+  const double phi = 0.3;
+  const Vector6<double> gr = g.vector(rotation_zyx(phi, 0.0, 0.0));
+  CHECK(-gr(3) == Approx(-0.02 * 50.0 * std::sin(phi)));
+  // Pitched nose-up by theta: the righting moment brings the nose down, M = -zg W sin(theta).
+  const double th = 0.2;
+  const Vector6<double> gp = g.vector(rotation_zyx(0.0, th, 0.0));
+  CHECK(-gp(4) == Approx(-0.02 * 50.0 * std::sin(th)));
+  CHECK(gp(0) == Approx((50.0 - 54.0) * std::sin(th)));
+  // The Euler-angle form (Fossen Eq. 4.6) equals the rotation-matrix form everywhere.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> a(-1.4, 1.4);
+  g.r_g = Vector3<double>(0.01, -0.02, 0.03);
+  g.r_b = Vector3<double>(-0.02, 0.01, -0.01);
+  for (int i = 0; i < 20; ++i) {
+    const double f = a(rng), t = a(rng), p = a(rng);
+    CHECK(g.vector(rotation_zyx(f, t, p)).isApprox(g.vector_euler(f, t), 1e-12));
+  }
+  // Neutral, centred: g = 0 at any attitude (the paper's assumption 1).
+  Restoring<double> n{10.0, 10.0, Vector3<double>::Zero(), Vector3<double>::Zero()};
+  CHECK(n.vector(rotation_zyx(0.4, -0.7, 2.0)).norm() < 1e-14);
+}
+
+TEST_CASE("current: body-frame components and the rate a rotating body sees") {
+  Current<double> c{Vector3<double>(0.3, -0.1, 0.05)};
+  const double psi = 0.5;
+  const Matrix3<double> R = rotation_zyx(0.0, 0.0, psi);
+  const Vector6<double> nc = c.body(R);
+  CHECK(nc(0) == Approx(0.3 * std::cos(psi) - 0.1 * std::sin(psi)));
+  CHECK(nc(1) == Approx(-0.3 * std::sin(psi) - 0.1 * std::cos(psi)));
+  CHECK(nc(2) == Approx(0.05));
+  CHECK(nc.tail<3>().norm() == 0.0);
+  // d/dt R^T v_c = -omega x R^T v_c; check by finite differences of yaw at r = 0.7 rad/s.
+  const double r = 0.7, h = 1e-6;
+  const Vector6<double> fd =
+      (c.body(rotation_zyx(0.0, 0.0, psi + r * h)) - c.body(rotation_zyx(0.0, 0.0, psi - r * h))) /
+      (2 * h);
+  CHECK(c.body_rate(R, Vector3<double>(0, 0, r)).isApprox(fd, 1e-6));
+}
+
+TEST_CASE("thrust map reproduces X_T, N_T, Z_T, M_T of the paper") {
+  const auto v = presets::fang2021<double>();
+  const double FL = 10, FR = -5, FF = 1.5, FB = 0.5, L = 0.0725, Lv = 0.40;
+  const Vector6<double> tau = v.thrusters().load(Vector4<double>(FL, FR, FF, FB));
+  CHECK(tau(0) == Approx(FL + FR));
+  CHECK(tau(1) == Approx(0.0));
+  CHECK(tau(2) == Approx(FF + FB));
+  CHECK(tau(3) == Approx(0.0));
+  CHECK(tau(4) == Approx(-FF * Lv + FB * Lv));
+  CHECK(tau(5) == Approx(FL * L - FR * L));
+  // Asymmetric arms in the general layout.
+  const auto t = four_propeller_layout(0.1, 0.2, 0.3, 0.4);
+  const Vector6<double> ta = t.load(Vector4<double>(1, 2, 3, 4));
+  CHECK(ta(5) == Approx(1 * 0.1 - 2 * 0.2));
+  CHECK(ta(4) == Approx(-3 * 0.3 + 4 * 0.4));
+  // Contracted propellers give no horizontal thrust; half-deployed gives half.
+  const auto fp = presets::fang2021_propellers<double>();
+  const Vector6<double> tc = fp.at(0.0).load(Vector4<double>(10, 10, 1, 1));
+  CHECK(tc(0) == 0.0);
+  CHECK(tc(5) == 0.0);
+  CHECK(tc(2) == Approx(2.0));
+  CHECK(fp.at(0.5).load(Vector4<double>(10, 10, 0, 0))(0) == Approx(10.0));
+  CHECK(fp.at(1.0).matrix().isApprox(v.thrusters().matrix()));
+}
+
+TEST_CASE("validation names the parameter and the rule") {
+  const Matrix3<double> I = Vector3<double>(1, 2, 2.5).asDiagonal();
+  CHECK(error_of([&] { RigidBody<double>(-1.0, I); }).find("mass: must be positive") == 0);
+  CHECK(error_of([&] { RigidBody<double>(std::nan(""), I); }).find("mass: must be finite") == 0);
+  CHECK(error_of([&] { RigidBody<double>::principal(1.0, -1.0, 1.0, 1.0); }).find("Ix") == 0);
+  Matrix3<double> asym = I;
+  asym(0, 1) = 0.3;
+  CHECK(error_of([&] { RigidBody<double>(1.0, asym); }).find("inertia: must be symmetric") == 0);
+  CHECK(error_of([&] { RigidBody<double>::principal(1.0, 1.0, 1.0, 5.0); })
+            .find("triangle inequality") != std::string::npos);
+  Matrix6<double> Ma = Matrix6<double>::Identity();
+  Ma(2, 2) = -0.5;
+  CHECK(error_of([&] { AddedMass<double>{Ma}; }).find("added_mass: must be symmetric positive") == 0);
+  CHECK(error_of([&] { lamb_coefficients(0.05, 0.1); }).find("a: semi-major axis must satisfy a >= b") == 0);
+  CHECK(error_of([&] { lamb_coefficients(0.1, 0.0); }).find("b: must be positive") == 0);
+  Damping<double> d;
+  CHECK(error_of([&] { d.set("N_r|r|", -1.0); }).find("N_r|r|: must be non-negative") == 0);
+  CHECK(error_of([&] { d.set("X_bogus", 1.0); }).find("X_bogus: is not a damping coefficient") == 0);
+  CHECK(error_of([&] { d.set("Y_r", std::numeric_limits<double>::infinity()); }).find("Y_r: must be finite") == 0);
+  CHECK_NOTHROW(d.set("Y_r", -2.0));  // cross terms have no sign rule
+  CHECK(error_of([&] {
+          (void)presets::fang2021_propellers<double>().at(1.5);
+        }).find("deployment: must be in [0, 1]") == 0);
+  CHECK(error_of([&] { four_propeller_layout(-0.1, 0.1, 0.4, 0.4); }).find("L_L") == 0);
+  Restoring<double> g;
+  g.weight = -1;
+  const auto v = presets::fang2021<double>();
+  CHECK(error_of([&] { (void)v.with_restoring(g); }).find("weight: must be non-negative") == 0);
+  CHECK(error_of([&] {
+          ThrusterArray<double, 1>({Thruster<double>{Vector3<double>::Zero(), Vector3<double>::Zero()}});
+        }).find("thruster[0].direction: must be a non-zero vector") == 0);
+  CHECK(error_of([&] { Current<double>{Vector3<double>(std::nan(""), 0, 0)}.validate(); })
+            .find("current: must be finite") == 0);
+}
+
+TEST_CASE("rigid body with a CG offset: M_RB blocks and the parallel-axis theorem") {
+  const Vector3<double> rg(0.1, 0.0, 0.05);
+  const auto rb = RigidBody<double>::principal(2.0, 0.1, 0.2, 0.25, rg);
+  const Matrix6<double>& M = rb.mass_matrix();
+  CHECK((M - M.transpose()).norm() < 1e-15);
+  CHECK(M(0, 4) == Approx(2.0 * 0.05));   // m z_g in the X row, q column
+  CHECK(M(2, 4) == Approx(-2.0 * 0.1));   // -m x_g
+  CHECK(M(4, 4) == Approx(0.2 + 2.0 * (0.1 * 0.1 + 0.05 * 0.05)));  // I_y about the origin
+  CHECK(M(5, 5) == Approx(0.25 + 2.0 * 0.1 * 0.1));
+  // Rigid-body Coriolis with offset still skew-symmetric.
+  std::mt19937 g(5);
+  const Vector6<double> nu = random_vector(g);
+  CHECK(std::abs(nu.dot(rb.coriolis(nu) * nu)) < 1e-12);
+}
