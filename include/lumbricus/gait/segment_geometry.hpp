@@ -13,7 +13,11 @@
 /// belt, c = s = 80 mm, h = 0**, and the relaxed body diameter (105 mm) is the diameter the flat
 /// belts lie on. Pulling the cord by dl shortens the chord to c = s - dl and the segment's
 /// outer diameter becomes D = D_relaxed + 2 h(s - dl). For the paper's stroke
-/// (145 deg -> dl = 27.73 mm) this is 155.2 mm, enough to press on the 129 mm pipe.
+/// (145 deg -> dl = 27.73 mm, theta = 1.529 rad, just short of a half circle) this is
+/// 155.1 mm, enough to press on the 129 mm pipe.
+///
+/// Note that h is not monotonic in dl: it peaks at h = 0.3623 s where theta = tan(theta / 2),
+/// theta = 2.3311 rad (dl = 0.689 s), and falls back to s / pi as the belt folds into a circle.
 
 #include <lumbricus/core/error.hpp>
 #include <lumbricus/gait/detail/belt_arc.hpp>
@@ -51,13 +55,15 @@ template <class Scalar = double>
   const Scalar tolerance = Scalar(4) * std::numeric_limits<Scalar>::epsilon();
   for (int iteration = 0; iteration < 100; ++iteration) {
     const Scalar residual = detail::belt_shortening_ratio(theta) - e;
-    if (residual > Scalar(0)) hi = theta; else lo = theta;
+    if (residual == Scalar(0)) return theta;
+    if (residual > Scalar(0))
+      hi = theta;
+    else
+      lo = theta;
     const Scalar step = residual / detail::belt_shortening_ratio_derivative(theta);
-    Scalar next = theta - step;
-    if (!(next > lo && next < hi)) next = Scalar(0.5) * (lo + hi);
-    const bool done = abs(next - theta) <= tolerance * next;
-    theta = next;
-    if (done || residual == Scalar(0)) break;
+    const Scalar next = theta - step;
+    if (abs(step) <= tolerance * theta) return (next >= lo && next <= hi) ? next : theta;
+    theta = (next > lo && next < hi) ? next : Scalar(0.5) * (lo + hi);
   }
   return theta;
 }
