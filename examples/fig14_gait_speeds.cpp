@@ -1,0 +1,99 @@
+// Fig. 14 of the paper: the average speed of the six gaits of Table 1 (N = 6, k = 1,
+// dl = 2.773 cm, dt = 1 s), Eq. (11), printed beside the paper's numbers.
+//
+//   fig14_gait_speeds [--csv FILE] [--png FILE]
+//
+// --png plots with gnuplot through examples/scripts/plot_gait.sh; without gnuplot the example
+// says so and still succeeds.
+#include <lumbricus/gait.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+namespace {
+
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// Runs examples/scripts/plot_gait.sh; a missing gnuplot or script is reported, not fatal.
+void plot(const std::string& kind, const std::string& csv, const std::string& png) {
+  const std::filesystem::path script =
+      std::filesystem::path(__FILE__).parent_path() / "scripts" / "plot_gait.sh";
+  if (!std::filesystem::exists(script)) {
+    std::cout << "png: skipped (" << script.string() << " not found)\n";
+    return;
+  }
+  std::fflush(stdout);
+  std::cout.flush();
+  const std::string command =
+      "sh " + quoted(script.string()) + " " + kind + " " + quoted(csv) + " " + quoted(png);
+  if (std::system(command.c_str()) != 0)
+    std::cout << "png: not written (see the message above)\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string csv_path, png_path;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      std::cout << "usage: fig14_gait_speeds [--csv FILE] [--png FILE]\n";
+      return 0;
+    }
+    if ((arg == "--csv" || arg == "--png") && i + 1 < argc) {
+      (arg == "--csv" ? csv_path : png_path) = argv[++i];
+      continue;
+    }
+    std::cerr << "fig14_gait_speeds: " << arg
+              << (arg == "--csv" || arg == "--png" ? ": missing value\n" : ": unknown flag\n");
+    return 2;
+  }
+
+  namespace paper = lumbricus::fang2021_gait;
+  const auto library = paper::table1_speeds();
+  std::printf("Fig. 14: average speed of the Table 1 gaits, Eq. (11), N = %d, dl = %.3f cm, "
+              "dt = %.0f s\n",
+              paper::segments, 100 * paper::stroke, paper::actuation_time);
+  std::printf("gait  k nA nR  period [s]  paper [cm/s]  lumbricus [cm/s]  difference\n");
+  std::string rows;
+  for (std::size_t i = 0; i < library.size(); ++i) {
+    const lumbricus::GaitParameters& g = paper::table1_gaits[i];
+    const double paper_cm = 100 * paper::table1_paper_speeds[i];
+    const double ours_cm = 100 * library[i];
+    std::printf("%4zu  %d %2d %2d  %10.1f  %12.3f  %16.5f  %+10.5f\n", i + 1, g.modules(),
+                g.anchoring(), g.relaxing(),
+                lumbricus::gait_period(g, paper::actuation_time), paper_cm, ours_cm,
+                ours_cm - paper_cm);
+    rows += std::to_string(i + 1) + ',' + std::to_string(g.modules()) + ',' +
+            std::to_string(g.anchoring()) + ',' + std::to_string(g.relaxing()) + ',' +
+            std::to_string(paper_cm) + ',' + std::to_string(ours_cm) + '\n';
+  }
+  std::printf("maximum: gait 5 (nA = 1, nR = 2) %.3f cm/s; minimum: gait 4 (nA = 4, nR = 1) "
+              "%.3f cm/s\n",
+              100 * library[4], 100 * library[3]);
+
+  const bool temporary = csv_path.empty() && !png_path.empty();
+  if (temporary)
+    csv_path = (std::filesystem::temp_directory_path() / "lumbricus_fig14.csv").string();
+  if (!csv_path.empty()) {
+    std::ofstream csv(csv_path);
+    csv << "gait,k,nA,nR,paper_cm_s,library_cm_s\n" << rows;
+    if (!csv) {
+      std::cerr << "fig14_gait_speeds: --csv: cannot write '" << csv_path << "'\n";
+      return 1;
+    }
+    csv.close();
+    if (!temporary) std::cout << "csv: " << csv_path << '\n';
+  }
+  if (!png_path.empty()) plot("fig14", csv_path, png_path);
+  if (temporary) std::filesystem::remove(csv_path);
+  return 0;
+}

@@ -1,0 +1,111 @@
+// Fig. 6 of the paper: gait (k, nA, nR) = (1, 1, 1) crawling 10 periods (60 s) in the 129 mm
+// underwater pipe. The paper measured 0.428 m (7.13 mm/s); Eq. (11) predicts 1.1092 m ideal,
+// and the library's stroke efficiency (fitted, `fang2021_gait::stroke_efficiency`) reproduces
+// the measurement. Also shows the belt geometry's anchoring check.
+//
+//   fig6_pipe_crawl [--csv FILE] [--png FILE]
+//
+// --png plots with gnuplot through examples/scripts/plot_gait.sh; without gnuplot the example
+// says so and still succeeds.
+#include <lumbricus/gait.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+namespace {
+
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// Runs examples/scripts/plot_gait.sh; a missing gnuplot or script is reported, not fatal.
+void plot(const std::string& kind, const std::string& csv, const std::string& png) {
+  const std::filesystem::path script =
+      std::filesystem::path(__FILE__).parent_path() / "scripts" / "plot_gait.sh";
+  if (!std::filesystem::exists(script)) {
+    std::cout << "png: skipped (" << script.string() << " not found)\n";
+    return;
+  }
+  std::fflush(stdout);
+  std::cout.flush();
+  const std::string command =
+      "sh " + quoted(script.string()) + " " + kind + " " + quoted(csv) + " " + quoted(png);
+  if (std::system(command.c_str()) != 0)
+    std::cout << "png: not written (see the message above)\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string csv_path, png_path;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      std::cout << "usage: fig6_pipe_crawl [--csv FILE] [--png FILE]\n";
+      return 0;
+    }
+    if ((arg == "--csv" || arg == "--png") && i + 1 < argc) {
+      (arg == "--csv" ? csv_path : png_path) = argv[++i];
+      continue;
+    }
+    std::cerr << "fig6_pipe_crawl: " << arg
+              << (arg == "--csv" || arg == "--png" ? ": missing value\n" : ": unknown flag\n");
+    return 2;
+  }
+
+  namespace paper = lumbricus::fang2021_gait;
+  const lumbricus::PipeCrawler<double> crawler = paper::experiment_crawler();
+  const lumbricus::GaitKinematics<double> ideal(paper::ExperimentGait{}, paper::stroke,
+                                                paper::actuation_time);
+  const lumbricus::Anchoring<double>& contact = crawler.anchoring();
+  const double duration = paper::measured_duration;
+  const double ours = paper::displacement_in_10_periods();
+
+  std::printf("Fig. 6: gait (k, nA, nR) = (1, 1, 1), N = %d, servo %.0f deg -> dl = %.2f mm, "
+              "dt = %.0f s, period %.0f s\n",
+              paper::segments, paper::servo_angle * 180 / 3.14159265358979323846,
+              1000 * paper::stroke, paper::actuation_time, crawler.kinematics().period());
+  std::printf("anchoring: contracted segment %.1f mm in the %.0f mm pipe (relaxed %.0f mm): %s, "
+              "interference %.1f mm\n",
+              1000 * contact.contracted_diameter, 1000 * contact.pipe_diameter,
+              1000 * paper::relaxed_body_diameter, contact.anchors ? "anchors" : "does NOT anchor",
+              1000 * contact.radial_interference());
+  std::printf("                     paper     lumbricus\n");
+  std::printf("displacement, 60 s   %.3f m   %.6f m  (ideal, Eq. 11: %.4f m)\n",
+              paper::measured_displacement, ours, ideal.sample(duration).mean);
+  std::printf("average speed        %.2f mm/s %.4f mm/s (ideal: %.4f mm/s)\n",
+              1000 * paper::measured_speed, 1000 * crawler.average_speed(),
+              1000 * ideal.ideal_speed());
+  std::printf("stroke efficiency    -         %.6f (fitted: 0.428 m / ideal 60 s displacement)\n",
+              paper::stroke_efficiency);
+
+  const bool temporary = csv_path.empty() && !png_path.empty();
+  if (temporary)
+    csv_path = (std::filesystem::temp_directory_path() / "lumbricus_fig6.csv").string();
+  if (!csv_path.empty()) {
+    std::ofstream csv(csv_path);
+    csv << "t,ideal_mean,mean,head,tail,paper_average\n";
+    const int samples = 20;  // per actuation
+    for (int i = 0; i <= static_cast<int>(duration) * samples; ++i) {
+      const double t = static_cast<double>(i) / samples * paper::actuation_time;
+      const lumbricus::CrawlSample<double> s = crawler.sample(t);
+      csv << t << ',' << ideal.mean_displacement(t) << ',' << s.mean << ',' << s.head << ','
+          << s.tail << ',' << paper::measured_displacement * t / duration << '\n';
+    }
+    if (!csv) {
+      std::cerr << "fig6_pipe_crawl: --csv: cannot write '" << csv_path << "'\n";
+      return 1;
+    }
+    csv.close();
+    if (!temporary) std::cout << "csv: " << csv_path << '\n';
+  }
+  if (!png_path.empty()) plot("fig6", csv_path, png_path);
+  if (temporary) std::filesystem::remove(csv_path);
+  return 0;
+}
