@@ -9,6 +9,8 @@
 #include <string>
 #include <string_view>
 
+#include <lumbricus/core/types.hpp>
+
 namespace lumbricus {
 
 /// @brief A parameter broke a rule; what() reads "<parameter>: <rule> (got <value>)".
@@ -55,7 +57,7 @@ std::string to_string_value(const T& value) {
 template <class Scalar>
 void require_finite(const Scalar& value, std::string_view parameter) {
   using std::isfinite;
-  if (!isfinite(static_cast<double>(value)))
+  if (!isfinite(value_of(value)))
     throw invalid_parameter(parameter, "must be finite (got " + to_string_value(value) + ")");
 }
 
@@ -63,7 +65,7 @@ void require_finite(const Scalar& value, std::string_view parameter) {
 template <class Scalar>
 void require_positive(const Scalar& value, std::string_view parameter) {
   require_finite(value, parameter);
-  if (!(static_cast<double>(value) > 0.0))
+  if (!(value_of(value) > 0.0))
     throw invalid_parameter(parameter, "must be positive (got " + to_string_value(value) + ")");
 }
 
@@ -71,7 +73,7 @@ void require_positive(const Scalar& value, std::string_view parameter) {
 template <class Scalar>
 void require_non_negative(const Scalar& value, std::string_view parameter) {
   require_finite(value, parameter);
-  if (!(static_cast<double>(value) >= 0.0))
+  if (!(value_of(value) >= 0.0))
     throw invalid_parameter(parameter,
                             "must be non-negative (got " + to_string_value(value) + ")");
 }

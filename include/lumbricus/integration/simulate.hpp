@@ -179,8 +179,9 @@ auto simulate(System& system, Stepper&& stepper, typename std::decay_t<System>::
               const SimulationOptions& options = {})
   requires(!std::is_lvalue_reference_v<Stepper>)
 {
-  Stepper s = std::move(stepper);
-  return simulate(system, s, std::move(x0), t0, t1, dt, std::forward<Observer>(observer), options);
+  // The temporary lives until the end of this full expression: use it in place, no copy.
+  return simulate(system, static_cast<std::remove_reference_t<Stepper>&>(stepper), std::move(x0),
+                  t0, t1, dt, std::forward<Observer>(observer), options);
 }
 
 /// @brief An observer that does nothing.

@@ -70,7 +70,8 @@ auto to_input(In&& in) {
   using X = typename Model::state_type;
   using D = std::decay_t<In>;
   if constexpr (std::is_base_of_v<Eigen::MatrixBase<D>, D>) {  // Eigen's operator() indexes
-    static_assert(D::RowsAtCompileTime == F::RowsAtCompileTime || D::RowsAtCompileTime == -1,
+    static_assert(int(D::RowsAtCompileTime) == int(F::RowsAtCompileTime) ||
+                      int(D::RowsAtCompileTime) == int(Eigen::Dynamic),
                   "a constant input needs one force per thruster");
     return ConstantInput<F>{F(std::forward<In>(in))};
   } else if constexpr (std::is_invocable_v<D, S, const X&>) {

@@ -1,0 +1,370 @@
+// Swimming models: closed forms, the paper's equations, restrictions of the six-DOF model,
+// passivity, currents, autodiff Jacobians.
+#include <doctest/doctest.h>
+
+#include <lumbricus/lumbricus.hpp>
+#include <random>
+#include <unsupported/Eigen/AutoDiff>
+
+using namespace lumbricus;
+using doctest::Approx;
+
+namespace {
+const auto kVehicle = presets::fang2021<double>();
+constexpr double kM = 5.542;
+
+template <class Model, class In>
+typename Model::state_type run_rk4(const Model& m, In input, typename Model::state_type x0,
+                                   double T, double dt) {
+  auto sys = make_system(m, input);
+  return simulate(sys, steppers::rk4<Model>{}, x0, 0.0, T, dt, NullObserver{}).state;
+}
+
+template <class Model>
+double kinetic_energy(const Model& m, const typename Model::state_type& x) {
+  const Vector6<double> nu = Model::velocity(x);
+  return 0.5 * nu.dot(m.vehicle().mass_matrix() * nu);
+}
+}  // namespace
+
+TEST_CASE("state layouts follow from the DOF set") {
+  static_assert(Surge<>::state_size == 2 && Surge<>::pose_size == 1);
+  static_assert(Heave<>::state_size == 2);
+  static_assert(SurgeYaw<>::state_size == 5 && SurgeYaw<>::pose_size == 3);
+  static_assert(Planar<>::state_size == 6);
+  static_assert(Vertical<>::state_size == 6);
+  static_assert(SixDof<>::state_size == 12);
+  static_assert(SixDof<double, QuaternionAttitude>::state_size == 13);
+  CHECK(SurgeYaw<>::state_name(0) == "x");
+  CHECK(SurgeYaw<>::state_name(1) == "y");
+  CHECK(SurgeYaw<>::state_name(2) == "psi");
+  CHECK(SurgeYaw<>::state_name(3) == "u");
+  CHECK(SurgeYaw<>::state_name(4) == "r");
+  CHECK(Vertical<>::state_name(1) == "z");
+  CHECK(Vertical<>::state_name(2) == "theta");
+  CHECK(Vertical<>::state_name(5) == "q");
+  CHECK(Heave<>::state_name(0) == "z");
+  CHECK(SixDof<double, QuaternionAttitude>::state_name(3) == "qw");
+  Vector6<double> eta, nu;
+  eta << 1, 2, 3, 0.1, 0.2, 0.3;
+  nu << 4, 5, 6, 0.4, 0.5, 0.6;
+  const auto x = Planar<>::make_state(eta, nu);
+  CHECK(x(0) == 1);
+  CHECK(x(1) == 2);
+  CHECK(x(2) == 0.3);
+  CHECK(x(3) == 4);
+  CHECK(x(4) == 5);
+  CHECK(x(5) == 0.6);
+  CHECK(Planar<>::velocity(x)(2) == 0.0);
+  CHECK(Planar<>::pose(x)(4) == 0.0);
+  const auto q = SixDof<double, QuaternionAttitude>::make_state(eta, nu);
+  CHECK(SixDof<double, QuaternionAttitude>::pose(q).isApprox(eta, 1e-12));
+}
+
+TEST_CASE("Surge and Heave against the closed-form tanh solution (Eq. 6, Eq. 9)") {
+  const double F = 0.6;
+  const double Xuu = kVehicle.damping().X_uu, l11 = kVehicle.added_mass().lambda(1, 1);
+  const double V = std::sqrt(F / Xuu);
+  Surge<> surge(kVehicle);
+  for (double T : {0.5, 2.0, 10.0, 40.0}) {
+    const auto x = run_rk4(surge, Vector4<double>(F / 2, F / 2, 0, 0), Surge<>::make_state(), T, 1e-3);
+    const double u_exact = V * std::tanh(T * Xuu * V / (kM + l11));
+    const double x_exact = (kM + l11) / Xuu * std::log(std::cosh(T * Xuu * V / (kM + l11)));
+    CAPTURE(T);
+    CHECK(x(1) == Approx(u_exact).epsilon(1e-10));
+    CHECK(x(0) == Approx(x_exact).epsilon(1e-10));
+  }
+  CHECK(V == Approx(0.374).epsilon(1e-12));  // Fig. 12(c), ODE45
+  const double Fz = 2.0;
+  const double Zww = kVehicle.damping().Z_w_absw, l33 = kVehicle.added_mass().lambda(3, 3);
+  const double W = std::sqrt(Fz / Zww);
+  Heave<> heave(kVehicle);
+  for (double T : {0.5, 3.0, 20.0}) {
+    const auto x = run_rk4(heave, Vector4<double>(0, 0, 1, 1), Heave<>::make_state(), T, 1e-3);
+    CAPTURE(T);
+    CHECK(x(1) == Approx(W * std::tanh(T * Zww * W / (kM + l33))).epsilon(1e-10));
+  }
+  CHECK(W == Approx(0.234).epsilon(1e-12));  // Fig. 12(d), ODE45
+  // Reverse thrust: the odd extension u|u| gives the mirror image.
+  const auto xr = run_rk4(surge, Vector4<double>(-F / 2, -F / 2, 0, 0), Surge<>::make_state(), 40.0, 1e-2);
+  CHECK(xr(1) == Approx(-V).epsilon(1e-9));
+}
+
+TEST_CASE("SurgeYaw is exactly the paper's Eq. 4") {
+  SurgeYaw<> m(kVehicle);
+  const double l11 = kVehicle.added_mass().lambda(1, 1), l66 = kVehicle.added_mass().lambda(6, 6);
+  const double Iz = 0.685918, L = 0.0725;
+  const auto& d = kVehicle.damping();
+  std::mt19937 g(4);
+  std::uniform_real_distribution<double> U(-2, 2);
+  for (int i = 0; i < 50; ++i) {
+    SurgeYaw<>::state_type x;
+    for (int k = 0; k < 5; ++k) x(k) = U(g);
+    const double FL = 5 * U(g), FR = 5 * U(g), u = x(3), r = x(4), psi = x(2);
+    SurgeYaw<>::state_type dx;
+    m.derivative(x, Vector4<double>(FL, FR, U(g), U(g)), dx);
+    // (m + lambda11) u_dot = -(X_uu u|u| + X_rr r^2) + F_L + F_R
+    CHECK(dx(3) == Approx((-(d.X_uu * u * std::abs(u) + d.X_rr * r * r) + FL + FR) / (kM + l11)));
+    // (I_z + lambda66) r_dot = -(N_r r + N_r|r| r|r|) + F_L L_L - F_R L_R
+    CHECK(dx(4) == Approx((-(d.N_r * r + d.N_r_absr * r * std::abs(r)) + FL * L - FR * L) / (Iz + l66)));
+    CHECK(dx(0) == Approx(u * std::cos(psi)));
+    CHECK(dx(1) == Approx(u * std::sin(psi)));
+    CHECK(dx(2) == Approx(r));
+  }
+}
+
+TEST_CASE("Planar is exactly the paper's Eq. 2-3 and Vertical its Eq. 7-8") {
+  // A vehicle with every planar and vertical damping term set and a general diagonal M_A.
+  Damping<double> d;
+  d.X_uu = 4.0; d.X_vv = 1.5; d.X_rr = 0.3; d.X_vr = -0.2;
+  d.Y_v = 0.8; d.Y_r = 0.4; d.Y_v_absv = 30; d.Y_r_absr = 0.7; d.Y_v_absr = 0.9;
+  d.N_v = 0.3; d.N_r = 0.2; d.N_v_absv = 0.5; d.N_r_absr = 0.7; d.N_v_absr = 0.1;
+  d.Z_w = 0.6; d.Z_absw = 0.2; d.Z_q = 0.3; d.Z_w_absw = 36; d.Z_ww = 0.4; d.Z_w_absq = 0.5; d.Z_q_absq = 0.6;
+  d.M_w = 0.2; d.M_absw = 0.1; d.M_q = 0.3; d.M_w_absw = 0.4; d.M_ww = 0.05; d.M_w_absq = 0.2; d.M_q_absq = 0.7;
+  Vector6<double> lam;
+  lam << 0.08, 5.39, 5.2, 0.01, 0.45, 0.46;
+  const auto v = kVehicle.with_damping(d).with_added_mass(AddedMass<double>::diagonal(lam));
+  Planar<> planar(v);
+  Vertical<> vertical(v);
+  const double m = kM, Iy = 0.684939, Iz = 0.685918, L = 0.0725, Lv = 0.40;
+  std::mt19937 g(8);
+  std::uniform_real_distribution<double> U(-1.5, 1.5);
+  for (int i = 0; i < 50; ++i) {
+    const double u = U(g), vv = U(g), w = U(g), q = U(g), r = U(g), psi = U(g), th = U(g);
+    const double FL = 4 * U(g), FR = 4 * U(g), FF = 4 * U(g), FB = 4 * U(g);
+    const Vector4<double> F(FL, FR, FF, FB);
+    {
+      Vector6<double> eta = Vector6<double>::Zero(), nu = Vector6<double>::Zero();
+      eta(5) = psi;
+      nu << u, vv, 0, 0, 0, r;
+      Planar<>::state_type dx;
+      planar.derivative(Planar<>::make_state(eta, nu), F, dx);
+      const double ud = dx(3), vd = dx(4), rd = dx(5);
+      // Eq. 3 with p = q = w = 0.
+      const double XI = -lam(0) * ud + lam(1) * vv * r;
+      const double YI = -lam(1) * vd - lam(0) * u * r;
+      const double NI = -lam(5) * rd + (lam(0) - lam(1)) * u * vv;
+      const double Xv = -(d.X_uu * u * std::abs(u) + d.X_vv * vv * vv + d.X_rr * r * r + d.X_vr * vv * r);
+      const double Yv = -(d.Y_v * vv + d.Y_r * r + d.Y_v_absv * vv * std::abs(vv) +
+                          d.Y_r_absr * r * std::abs(r) + d.Y_v_absr * vv * std::abs(r));
+      const double Nv = -(d.N_v * vv + d.N_r * r + d.N_v_absv * vv * std::abs(vv) +
+                          d.N_r_absr * r * std::abs(r) + d.N_v_absr * vv * std::abs(r));
+      CHECK(m * (ud - r * vv) == Approx(XI + Xv + FL + FR).epsilon(1e-9));
+      CHECK(m * (vd + r * u) == Approx(YI + Yv).epsilon(1e-9));
+      CHECK(Iz * rd == Approx(NI + Nv + FL * L - FR * L).epsilon(1e-9));
+    }
+    {
+      Vector6<double> eta = Vector6<double>::Zero(), nu = Vector6<double>::Zero();
+      eta(4) = th;
+      nu << u, 0, w, 0, q, 0;
+      Vertical<>::state_type dx;
+      vertical.derivative(Vertical<>::make_state(eta, nu), F, dx);
+      const double ud = dx(3), wd = dx(4), qd = dx(5);
+      // Eq. 8 with v = p = r = 0.
+      const double XI = -lam(0) * ud - lam(2) * w * q;
+      const double ZI = -lam(2) * wd + lam(0) * u * q;
+      const double MI = -lam(4) * qd + (lam(2) - lam(0)) * u * w;
+      const double aw = std::abs(w), aq = std::abs(q);
+      const double Xv = -(d.X_uu * u * std::abs(u));
+      const double Zv = -(d.Z_w * w + d.Z_absw * aw + d.Z_q * q + d.Z_w_absw * w * aw + d.Z_ww * w * w +
+                          d.Z_w_absq * w * aq + d.Z_q_absq * q * aq);
+      const double Mv = -(d.M_w * w + d.M_absw * aw + d.M_q * q + d.M_w_absw * w * aw + d.M_ww * w * w +
+                          d.M_w_absq * w * aq + d.M_q_absq * q * aq);
+      CHECK(m * (ud + q * w) == Approx(XI + Xv + FL + FR).epsilon(1e-9));
+      CHECK(m * (wd - q * u) == Approx(ZI + Zv + FF + FB).epsilon(1e-9));
+      CHECK(Iy * qd == Approx(MI + Mv - FF * Lv + FB * Lv).epsilon(1e-9));
+      CHECK(dx(0) == Approx(u * std::cos(th) + w * std::sin(th)));
+      CHECK(dx(1) == Approx(-u * std::sin(th) + w * std::cos(th)));
+      CHECK(dx(2) == Approx(q));
+    }
+  }
+}
+
+TEST_CASE("SurgeYaw reproduces the paper's steady circle (Fig. 12a/b)") {
+  SurgeYaw<> m(kVehicle);
+  const auto x = run_rk4(m, Vector4<double>(10, -5, 0, 0), SurgeYaw<>::make_state(), 60.0, 1e-2);
+  const double u = x(3), r = x(4);
+  CHECK(u == Approx(1.079).epsilon(0.005));
+  CHECK(2 * u / r == Approx(1.733).epsilon(0.005));
+  CHECK(r > 0);  // F_L > F_R: a turn to starboard (psi increasing)
+}
+
+TEST_CASE("SixDof restricted to a plane reproduces Planar and Vertical to round-off") {
+  SixDof<> six(kVehicle);
+  Planar<> planar(kVehicle);
+  Vertical<> vertical(kVehicle);
+  {
+    Vector6<double> eta = Vector6<double>::Zero(), nu = Vector6<double>::Zero();
+    eta << 0.3, -0.2, 0, 0, 0, 0.4;
+    nu << 0.2, 0.05, 0, 0, 0, -0.1;
+    auto ctrl = [](double t) { return Vector4<double>(6 + 2 * std::sin(t), -3, 0, 0); };
+    const auto xs = run_rk4(six, ctrl, SixDof<>::make_state(eta, nu), 30.0, 1e-2);
+    const auto xp = run_rk4(planar, ctrl, Planar<>::make_state(eta, nu), 30.0, 1e-2);
+    CHECK((SixDof<>::pose(xs) - Planar<>::pose(xp)).cwiseAbs().maxCoeff() < 1e-11);
+    CHECK((SixDof<>::velocity(xs) - Planar<>::velocity(xp)).cwiseAbs().maxCoeff() < 1e-11);
+    CHECK(std::abs(SixDof<>::velocity(xs)(1)) > 0.01);  // sway really is excited
+  }
+  {
+    Vector6<double> eta = Vector6<double>::Zero(), nu = Vector6<double>::Zero();
+    eta << 0.1, 0, 0.5, 0, 0.2, 0;
+    nu << 0.2, 0, 0.05, 0, 0.05, 0;
+    auto ctrl = [](double t) { return Vector4<double>(1, 1, 1.5 * std::cos(t), 0.5); };
+    const auto xs = run_rk4(six, ctrl, SixDof<>::make_state(eta, nu), 30.0, 1e-2);
+    const auto xv = run_rk4(vertical, ctrl, Vertical<>::make_state(eta, nu), 30.0, 1e-2);
+    CHECK((SixDof<>::pose(xs) - Vertical<>::pose(xv)).cwiseAbs().maxCoeff() < 1e-11);
+    CHECK((SixDof<>::velocity(xs) - Vertical<>::velocity(xv)).cwiseAbs().maxCoeff() < 1e-11);
+  }
+}
+
+TEST_CASE("Planar with the same inputs turns a different circle than SurgeYaw (physics, not a bug)") {
+  Planar<> planar(kVehicle);
+  const auto x = run_rk4(planar, Vector4<double>(10, -5, 0, 0), Planar<>::make_state(), 120.0, 1e-2);
+  const double speed = std::hypot(x(3), x(4)), r = x(5);
+  const double D = 2 * speed / std::abs(r);
+  CHECK(std::abs(x(4)) > 0.01);  // a steady sideslip develops
+  CHECK(std::abs(D / 1.733 - 1.0) > 0.3);
+}
+
+TEST_CASE("Euler and quaternion six-DOF agree on a fully three-dimensional run") {
+  SixDof<> e(kVehicle);
+  SixDof<double, QuaternionAttitude> q(kVehicle);
+  auto ctrl = [](double t) {
+    return Vector4<double>(4 + std::sin(t), 1.0, 1.5 * std::cos(0.7 * t), -0.5 + 0.3 * std::sin(2 * t));
+  };
+  Vector6<double> eta, nu;
+  eta << 0, 0, 0, 0.2, -0.3, 0.5;
+  nu << 0.3, -0.1, 0.05, 0.4, 0.2, -0.3;
+  const auto xe = run_rk4(e, ctrl, SixDof<>::make_state(eta, nu), 20.0, 1e-3);
+  const auto xq = run_rk4(q, ctrl, decltype(q)::make_state(eta, nu), 20.0, 1e-3);
+  const Vector6<double> pe = SixDof<>::pose(xe), pq = decltype(q)::pose(xq);
+  CHECK((pe.head<3>() - pq.head<3>()).cwiseAbs().maxCoeff() < 1e-8);
+  // Angles compared through the attitude (the quaternion's Euler angles are wrapped to +-pi).
+  CHECK((SixDof<>::rotation(xe) - decltype(q)::rotation(xq)).cwiseAbs().maxCoeff() < 1e-8);
+  CHECK((SixDof<>::velocity(xe) - decltype(q)::velocity(xq)).cwiseAbs().maxCoeff() < 1e-8);
+  CHECK(std::abs(pe(3)) + std::abs(pe(4)) > 0.05);  // it really is three-dimensional
+  CHECK(xq.segment<4>(3).norm() == Approx(1.0).epsilon(1e-12));
+}
+
+TEST_CASE_TEMPLATE("with thrust off and no current, kinetic energy never increases", Model,
+                   Surge<>, Heave<>, SurgeYaw<>, Planar<>, Vertical<>, SixDof<>,
+                   SixDof<double, QuaternionAttitude>) {
+  Model m(kVehicle);
+  Vector6<double> eta, nu;
+  eta << 0, 0, 0, 0.1, 0.2, 0.3;
+  nu << 1.0, -0.6, 0.4, 0.8, -0.5, 0.7;
+  Trajectory<Model> tr;
+  auto sys = make_system(m, Vector4<double>::Zero());
+  simulate(sys, steppers::rk4<Model>{}, Model::make_state(eta, nu), 0.0, 20.0, 5e-3, std::ref(tr));
+  double prev = kinetic_energy(m, tr.states.front());
+  CHECK(prev > 0);
+  for (const auto& x : tr.states) {
+    const double T = kinetic_energy(m, x);
+    REQUIRE(T <= prev * (1 + 1e-12) + 1e-15);
+    prev = T;
+  }
+  CHECK(prev < 0.5 * kinetic_energy(m, tr.states.front()));
+}
+
+TEST_CASE("Munk moment destabilises straight swimming in the coupled Planar model") {
+  // Without yaw damping a small sideslip grows into a turn (the slender body is directionally
+  // unstable); this is what separates Planar from the paper's sway-suppressed Eq. 4.
+  Damping<double> d = kVehicle.damping();
+  d.N_r_absr = 0.0;
+  Planar<> m(kVehicle.with_damping(d));
+  Vector6<double> nu = Vector6<double>::Zero();
+  nu << 0.5, 0.01, 0, 0, 0, 0;
+  const auto x = run_rk4(m, Vector4<double>(0.3, 0.3, 0, 0), Planar<>::make_state(Vector6<double>::Zero(), nu), 5.0, 1e-3);
+  CHECK(x(5) < -0.01);   // nose swings to port, away from the starboard drift ...
+  CHECK(std::abs(x(2)) > 0.01);
+}
+
+TEST_CASE("a body in a current drifts with it") {
+  const Current<double> c{Vector3<double>(0.2, -0.15, 0.05)};
+  {
+    // From rest, quadratic drag drags the body up to the water's speed: the relative velocity
+    // u_r = u - c obeys (m + lambda11) u_r' = -X_uu u_r |u_r|, u_r(0) = -c, so
+    // u_r(t) = -c / (1 + c X_uu t / (m + lambda11)).
+    const double c = 0.2, Xuu = kVehicle.damping().X_uu, l11 = kVehicle.added_mass().lambda(1, 1);
+    Surge<> m(kVehicle, Current<double>{Vector3<double>(c, 0, 0)});
+    for (double T : {1.0, 10.0, 400.0}) {
+      const auto x = run_rk4(m, Vector4<double>::Zero(), Surge<>::make_state(), T, 1e-2);
+      CHECK(x(1) - c == Approx(-c / (1 + c * Xuu * T / (kM + l11))).epsilon(1e-9));
+    }
+    const double cz = -0.1, Zww = kVehicle.damping().Z_w_absw, l33 = kVehicle.added_mass().lambda(3, 3);
+    Heave<> h(kVehicle, Current<double>{Vector3<double>(0, 0, cz)});
+    const auto z = run_rk4(h, Vector4<double>::Zero(), Heave<>::make_state(), 50.0, 1e-2);
+    CHECK(z(1) - cz == Approx(-cz / (1 - cz * Zww * 50.0 / (kM + l33))).epsilon(1e-9));
+  }
+  {
+    // Moving with the water (nu_r = 0), a six-DOF body keeps drifting exactly at v_c, even while
+    // it turns (nu_c changes in the body frame: the -omega x R^T v_c term).
+    SixDof<> m(kVehicle, c);
+    Vector6<double> eta = Vector6<double>::Zero();
+    eta(5) = 0.7;
+    const Matrix3<double> R = rotation_zyx(0.0, 0.0, 0.7);
+    Vector6<double> nu = Vector6<double>::Zero();
+    nu.head<3>() = R.transpose() * c.velocity;
+    const auto x = run_rk4(m, Vector4<double>::Zero(), SixDof<>::make_state(eta, nu), 10.0, 1e-2);
+    CHECK((x.head<3>() - 10.0 * c.velocity).norm() < 1e-10);
+    CHECK((SixDof<>::velocity(x) - nu).norm() < 1e-10);
+  }
+  {
+    // A reduced model in a current keeps the current's other components in nu_r: a SurgeYaw body
+    // in a cross current feels sway drag but cannot move sideways.
+    SurgeYaw<> m(kVehicle, Current<double>{Vector3<double>(0, 0.3, 0)});
+    const auto x = run_rk4(m, Vector4<double>::Zero(), SurgeYaw<>::make_state(), 5.0, 1e-2);
+    CHECK(std::abs(x(1)) < 1e-12);  // heading 0, sway held: no lateral motion
+  }
+}
+
+TEST_CASE("the autodiff Jacobian of the derivative matches finite differences") {
+  using Model = SixDof<double>;
+  constexpr int N = Model::state_size + 4;
+  using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
+  using ModelAD = SixDof<AD>;
+  ModelAD mad(kVehicle.cast<AD>(), Current<AD>{Vector3<AD>(AD(0.1), AD(-0.05), AD(0.02))});
+  Model m(kVehicle, Current<double>{Vector3<double>(0.1, -0.05, 0.02)});
+  Eigen::Matrix<double, N, 1> z;
+  z << 0.1, 0.2, 0.3, 0.2, -0.3, 0.5, 0.3, -0.1, 0.05, 0.4, 0.2, -0.3, 3.0, -1.0, 0.5, 0.7;
+  ModelAD::state_type xa;
+  ModelAD::force_type fa;
+  for (int i = 0; i < N; ++i) {
+    AD s(z(i), N, i);
+    if (i < Model::state_size) xa(i) = s; else fa(i - Model::state_size) = s;
+  }
+  ModelAD::state_type dxa;
+  mad.derivative(xa, fa, dxa);
+  auto f = [&](const Eigen::Matrix<double, N, 1>& zz) {
+    Model::state_type x = zz.head<Model::state_size>(), dx;
+    m.derivative(x, Vector4<double>(zz.tail<4>()), dx);
+    return dx;
+  };
+  const Model::state_type f0 = f(z);
+  for (int i = 0; i < Model::state_size; ++i) CHECK(dxa(i).value() == Approx(f0(i)).epsilon(1e-14));
+  double max_err = 0;
+  for (int j = 0; j < N; ++j) {
+    const double h = 1e-6;
+    Eigen::Matrix<double, N, 1> zp = z, zm = z;
+    zp(j) += h;
+    zm(j) -= h;
+    const Model::state_type col = (f(zp) - f(zm)) / (2 * h);
+    for (int i = 0; i < Model::state_size; ++i)
+      max_err = std::max(max_err, std::abs(col(i) - dxa(i).derivatives()(j)) / (1 + std::abs(col(i))));
+  }
+  CHECK(max_err < 1e-7);
+}
+
+TEST_CASE_TEMPLATE("models work in float and agree with double", Model, SurgeYaw<float>,
+                   SixDof<float>) {
+  using ModelD = SwimmingModel<double, typename Model::dofs>;
+  Model m(presets::fang2021<float>());
+  ModelD md(kVehicle);
+  auto sys = make_system(m, Vector4<float>(10.f, -5.f, 0.5f, 0.f));
+  auto sysd = make_system(md, Vector4<double>(10, -5, 0.5, 0));
+  const auto res = simulate(sys, steppers::rk4<Model>{}, Model::make_state(), 0.0f, 20.0f, 0.01f, NullObserver{});
+  const auto resd = simulate(sysd, steppers::rk4<ModelD>{}, ModelD::make_state(), 0.0, 20.0, 0.01, NullObserver{});
+  const Vector6<float> nu = Model::velocity(res.state);
+  const Vector6<double> nud = ModelD::velocity(resd.state);
+  CHECK(nu(0) > 0.1f);
+  for (int i = 0; i < 6; ++i) CHECK(double(nu(i)) == Approx(nud(i)).epsilon(1e-3).scale(1.0));
+}
