@@ -1,0 +1,144 @@
+#pragma once
+// Hand-written baseline: the fang2021 robot's SurgeYaw and six-DOF (Euler) equations in plain
+// C++ (no Eigen, no odeint), stepped by a hand-written classical Runge-Kutta 4. It is what the
+// library's generic code is measured against (benchmarks) and checked against (tests).
+//
+// Valid only for a vehicle like the preset: diagonal mass matrix (r_g = 0, diagonal added
+// mass), W = B with r_g = r_b (restoring g = 0), and the preset's damping terms only:
+//   X_uu u|u|, Y_v|v| v|v|, Z_w|w| w|w|, K_p p, M_q|q| q|q|, N_r|r| r|r|.
+// from_vehicle() checks these assumptions and throws std::invalid_argument otherwise.
+
+#include <cmath>
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+
+namespace lumbricus_baseline {
+
+// Parameters, read from a lumbricus::Vehicle (so both codes use the same numbers at run time).
+struct Params {
+  double M[6];     // diagonal of M = M_RB + M_A: m + lambda11, ..., Iz + lambda66
+  double invM[6];  // 1 / M[i]
+  double X_uu, Y_vv, Z_ww, K_p, M_qq, N_rr;  // damping (positive)
+  double L_L, L_R, L_F, L_B;                 // thruster arms [m]
+};
+
+// Extracts and validates the parameters of a lumbricus::Vehicle<double, 4>.
+template <class Vehicle>
+Params from_vehicle(const Vehicle& v) {
+  Params p{};
+  const auto& M = v.mass_matrix();
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      if (i != j && M(i, j) != 0.0)
+        throw std::invalid_argument("baseline: mass matrix must be diagonal");
+  for (int i = 0; i < 6; ++i) {
+    p.M[i] = M(i, i);
+    p.invM[i] = 1.0 / M(i, i);
+  }
+  const auto& g = v.restoring();
+  if (g.weight != g.buoyancy || g.r_g != g.r_b)
+    throw std::invalid_argument("baseline: needs W = B and r_g = r_b (g = 0)");
+  const auto& d = v.damping();
+  p.X_uu = d.X_uu;
+  p.Y_vv = d.Y_v_absv;
+  p.Z_ww = d.Z_w_absw;
+  p.K_p = d.K_p;
+  p.M_qq = d.M_q_absq;
+  p.N_rr = d.N_r_absr;
+  auto other = d;
+  other.X_uu = other.Y_v_absv = other.Z_w_absw = other.K_p = other.M_q_absq = other.N_r_absr = 0;
+  for (const auto& e : other.table())
+    if (other.*(e.member) != 0.0)
+      throw std::invalid_argument("baseline: damping term " + std::string(e.name) +
+                                  " is not in the baseline");
+  const auto& B = v.thrusters().matrix();
+  p.L_L = B(5, 0);
+  p.L_R = -B(5, 1);
+  p.L_F = -B(4, 2);
+  p.L_B = B(4, 3);
+  return p;
+}
+
+// SurgeYaw, state [x y psi u r], forces [F_L F_R F_F F_B]:
+//   x' = u cos psi, y' = u sin psi, psi' = r,
+//   (m + lambda11) u' = F_L + F_R - X_uu u|u|,
+//   (Iz + lambda66) r' = L_L F_L - L_R F_R - N_r|r| r|r|.
+// (With sway held at zero the Coriolis terms of u and r vanish: -(m + lambda22) v r = 0 and
+// (lambda11 - lambda22) u v = 0.)
+struct SurgeYaw {
+  static constexpr int n = 5;
+  const Params* p;
+  const double* f;
+  void operator()(const double* x, double* dx) const {
+    const double psi = x[2], u = x[3], r = x[4];
+    dx[0] = u * std::cos(psi);
+    dx[1] = u * std::sin(psi);
+    dx[2] = r;
+    dx[3] = (f[0] + f[1] - p->X_uu * u * std::fabs(u)) * p->invM[0];
+    dx[4] = (p->L_L * f[0] - p->L_R * f[1] - p->N_rr * r * std::fabs(r)) * p->invM[5];
+  }
+};
+
+// Six DOF, Euler ZYX attitude, state [x y z phi theta psi u v w p q r]:
+//   eta' = J(eta) nu,  M nu' = tau - C(nu) nu - d(nu)   (g = 0),
+//   C(nu) nu = [w x a1 ; v x a1 + w x a2], a1 = M_11 v, a2 = M_22 w (rigid body + added mass,
+//   both diagonal here), v = [u v w], w = [p q r].
+struct SixDofEuler {
+  static constexpr int n = 12;
+  const Params* p;
+  const double* f;
+  void operator()(const double* x, double* dx) const {
+    const double phi = x[3], theta = x[4], psi = x[5];
+    const double u = x[6], v = x[7], w = x[8], pp = x[9], q = x[10], r = x[11];
+    const double* M = p->M;
+    const double a1x = M[0] * u, a1y = M[1] * v, a1z = M[2] * w;
+    const double a2x = M[3] * pp, a2y = M[4] * q, a2z = M[5] * r;
+    // C nu
+    const double c0 = q * a1z - r * a1y;
+    const double c1 = r * a1x - pp * a1z;
+    const double c2 = pp * a1y - q * a1x;
+    const double c3 = (v * a1z - w * a1y) + (q * a2z - r * a2y);
+    const double c4 = (w * a1x - u * a1z) + (r * a2x - pp * a2z);
+    const double c5 = (u * a1y - v * a1x) + (pp * a2y - q * a2x);
+    // tau = B f (four propellers)
+    const double X = f[0] + f[1], Z = f[2] + f[3];
+    const double Mt = -p->L_F * f[2] + p->L_B * f[3], N = p->L_L * f[0] - p->L_R * f[1];
+    dx[6] = (X - c0 - p->X_uu * u * std::fabs(u)) * p->invM[0];
+    dx[7] = (-c1 - p->Y_vv * v * std::fabs(v)) * p->invM[1];
+    dx[8] = (Z - c2 - p->Z_ww * w * std::fabs(w)) * p->invM[2];
+    dx[9] = (-c3 - p->K_p * pp) * p->invM[3];
+    dx[10] = (Mt - c4 - p->M_qq * q * std::fabs(q)) * p->invM[4];
+    dx[11] = (N - c5 - p->N_rr * r * std::fabs(r)) * p->invM[5];
+    // Kinematics
+    const double cf = std::cos(phi), sf = std::sin(phi), ct = std::cos(theta),
+                 st = std::sin(theta), cp = std::cos(psi), sp = std::sin(psi);
+    dx[0] = cp * ct * u + (-sp * cf + cp * st * sf) * v + (sp * sf + cp * cf * st) * w;
+    dx[1] = sp * ct * u + (cp * cf + sf * st * sp) * v + (-cp * sf + st * sp * cf) * w;
+    dx[2] = -st * u + ct * sf * v + ct * cf * w;
+    const double tt = st / ct;
+    dx[3] = pp + sf * tt * q + cf * tt * r;
+    dx[4] = cf * q - sf * r;
+    dx[5] = (sf * q + cf * r) / ct;
+  }
+};
+
+// Classical RK4 with odeint's arrangement of the sums, so both round alike:
+//   x1 = x + h/2 k1, x2 = x + h/2 k2, x3 = x + h k3,
+//   x <- x + h/6 k1 + h/3 k2 + h/3 k3 + h/6 k4.
+template <class F>
+void rk4_step(const F& f, double* x, double h) {
+  constexpr int n = F::n;
+  double k1[n], k2[n], k3[n], k4[n], y[n];
+  const double h2 = 0.5 * h, h6 = h / 6.0, h3 = h / 3.0;
+  f(x, k1);
+  for (int i = 0; i < n; ++i) y[i] = x[i] + h2 * k1[i];
+  f(y, k2);
+  for (int i = 0; i < n; ++i) y[i] = x[i] + h2 * k2[i];
+  f(y, k3);
+  for (int i = 0; i < n; ++i) y[i] = x[i] + h * k3[i];
+  f(y, k4);
+  for (int i = 0; i < n; ++i) x[i] = x[i] + h6 * k1[i] + h3 * k2[i] + h3 * k3[i] + h6 * k4[i];
+}
+
+}  // namespace lumbricus_baseline
