@@ -235,7 +235,7 @@ public:
 
   /// @brief Throws simulation_error if a state is unusable: a non-finite component (naming it
   /// and the time t [s]) or, for Euler attitude with pitch and roll/yaw, theta within
-  /// acos(1e-6) of +-90 deg.
+  /// acos(1e-6) of +-90 deg or beyond (the ZYX convention needs |theta| < 90 deg).
   static void check(const state_type& x, double t) {
     using std::cos;
     for (int i = 0; i < state_size; ++i) {
@@ -246,8 +246,10 @@ public:
                                t);
     }
     if constexpr (euler_can_be_singular) {
+      // ZYX Euler angles need -90 < theta < 90 deg; a step that jumps over the singular band
+      // leaves cos(theta) <= 0, which is caught as well.
       const double th = detail::value_of(pose_angles(x)(1));
-      if (std::abs(std::cos(th)) < euler_singularity_threshold)
+      if (std::cos(th) < euler_singularity_threshold)
         throw simulation_error("Euler attitude singular at t = " + detail::to_string_value(t) +
                                    " s: theta = " + detail::to_string_value(th) +
                                    " rad is at +-90 deg; use QuaternionAttitude",

@@ -1,0 +1,180 @@
+// Integration: every odeint stepper category through simulate(), convergence order, error
+// reporting, observers, inputs.
+#include <doctest/doctest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <lumbricus/lumbricus.hpp>
+
+using namespace lumbricus;
+using doctest::Approx;
+
+namespace {
+const auto kVehicle = presets::fang2021<double>();
+
+std::string tmp_path(const char* name) {
+  const char* dir = std::getenv("LUMBRICUS_TEST_TMP");
+  return std::string(dir ? dir : "/tmp") + "/" + name;
+}
+
+// Surge closed form: u(t) = V tanh(t X_uu V / (m + lambda11)).
+double surge_exact(double F, double t) {
+  const double Xuu = kVehicle.damping().X_uu, M = kVehicle.mass_matrix()(0, 0);
+  const double V = std::sqrt(F / Xuu);
+  return V * std::tanh(t * Xuu * V / M);
+}
+}  // namespace
+
+TEST_CASE("rk4's global error falls 16x when the step halves") {
+  Surge<> m(kVehicle);
+  auto sys = make_system(m, Vector4<double>(2.5, 2.5, 0, 0));
+  double err[4];
+  const double dts[4] = {0.1, 0.05, 0.025, 0.0125};
+  for (int i = 0; i < 4; ++i) {
+    const auto r = simulate(sys, steppers::rk4<Surge<>>{}, Surge<>::make_state(), 0.0, 4.0, dts[i], NullObserver{});
+    err[i] = std::abs(r.state(1) - surge_exact(5.0, 4.0));
+  }
+  for (int i = 0; i < 3; ++i) {
+    CAPTURE(i);
+    CHECK(err[i] / err[i + 1] == Approx(16.0).epsilon(0.06));
+  }
+  // Euler is first order: 2x.
+  double e1[2];
+  for (int i = 0; i < 2; ++i) {
+    const auto r = simulate(sys, steppers::euler<Surge<>>{}, Surge<>::make_state(), 0.0, 4.0, dts[2 + i] / 10, NullObserver{});
+    e1[i] = std::abs(r.state(1) - surge_exact(5.0, 4.0));
+  }
+  CHECK(e1[0] / e1[1] == Approx(2.0).epsilon(0.05));
+}
+
+TEST_CASE("every stepper category plugs in and agrees within its tolerance") {
+  using M = SixDof<>;
+  M m(kVehicle, Current<double>{Vector3<double>(0.05, 0.02, 0)});
+  auto ctrl = [](double t, const M::state_type& x) {
+    // A feedback law: hold the depth at 0.5 m with the vertical propellers, turn with the rest.
+    const double z = x(2), w = M::velocity(x)(2);
+    const double fz = 20.0 * (0.5 - z) - 20.0 * w;
+    return Vector4<double>(3.0 + std::sin(t), 1.0, fz / 2, fz / 2);
+  };
+  auto sys = make_system(m, ctrl);
+  Vector6<double> eta, nu;
+  eta << 0, 0, 0, 0.05, -0.1, 0.3;
+  nu << 0.2, 0, 0, 0.1, 0, 0;
+  const M::state_type x0 = M::make_state(eta, nu);
+  const double T = 15.0;
+  const auto ref = simulate(sys, steppers::rk4<M>{}, x0, 0.0, T, 1e-3, NullObserver{}).state;
+
+  auto dense = steppers::make_dense<steppers::dopri5<M>>(1e-10, 1e-10);
+  auto ctl_dp = steppers::make_controlled<steppers::dopri5<M>>(1e-10, 1e-10);
+  auto ctl_ck = steppers::make_controlled<steppers::cash_karp54<M>>(1e-10, 1e-10);
+  auto ctl_f78 = steppers::make_controlled<steppers::fehlberg78<M>>(1e-10, 1e-10);
+  steppers::bulirsch_stoer<M> bs(1e-10, 1e-10);
+  steppers::bulirsch_stoer_dense<M> bsd(1e-10, 1e-10);
+  steppers::dopri5<M> plain_dp;  // an error stepper used as a plain fixed-step stepper
+  const M::state_type xs[] = {
+      simulate(sys, dense, x0, 0.0, T, 0.1, NullObserver{}).state,
+      simulate(sys, ctl_dp, x0, 0.0, T, 0.1, NullObserver{}).state,
+      simulate(sys, ctl_ck, x0, 0.0, T, 0.1, NullObserver{}).state,
+      simulate(sys, ctl_f78, x0, 0.0, T, 0.1, NullObserver{}).state,
+      simulate(sys, bs, x0, 0.0, T, 0.1, NullObserver{}).state,
+      simulate(sys, bsd, x0, 0.0, T, 0.1, NullObserver{}).state,
+      simulate(sys, plain_dp, x0, 0.0, T, 1e-3, NullObserver{}).state,
+  };
+  for (const auto& x : xs) CHECK((x - ref).cwiseAbs().maxCoeff() < 1e-6);
+  CHECK(std::abs(ref(2)) > 0.05);  // a genuinely three-dimensional run
+  CHECK(std::abs(M::pose(ref)(3)) > 0.01);
+  // Tolerance matters: a loose run is further from the reference than a tight one.
+  auto loose = steppers::make_dense<steppers::dopri5<M>>(1e-3, 1e-3);
+  const auto xl = simulate(sys, loose, x0, 0.0, T, 0.1, NullObserver{}).state;
+  CHECK((xl - ref).cwiseAbs().maxCoeff() > 1e-7);
+  CHECK((xl - ref).cwiseAbs().maxCoeff() < 1e-1);
+}
+
+TEST_CASE("observers see t0, every dt, and t1; adaptive runs land on the observation times") {
+  SurgeYaw<> m(kVehicle);
+  auto sys = make_system(m, [](double) { return Vector4<double>(10, -5, 0, 0); });
+  Trajectory<SurgeYaw<>> a, b;
+  const auto ra = simulate(sys, steppers::rk4<SurgeYaw<>>{}, SurgeYaw<>::make_state(), 0.0, 1.05, 0.1, std::ref(a));
+  CHECK(a.size() == 12);
+  CHECK(a.times.back() == 1.05);
+  CHECK(a.times[3] == Approx(0.3));
+  CHECK(ra.observations == 12);
+  auto c = steppers::make_controlled<steppers::cash_karp54<SurgeYaw<>>>(1e-9, 1e-9);
+  simulate(sys, c, SurgeYaw<>::make_state(), 0.0, 1.05, 0.1, std::ref(b));
+  REQUIRE(b.size() == 12);
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    CHECK(b.times[i] == Approx(a.times[i]).epsilon(1e-14));
+    CHECK((b.states[i] - a.states[i]).cwiseAbs().maxCoeff() < 1e-6);
+  }
+}
+
+TEST_CASE("a non-finite state stops the run naming the time and the state; the CSV is complete") {
+  Heave<> m(kVehicle);
+  const std::string path = tmp_path("lumbricus_nan.csv");
+  std::size_t rows = 0;
+  {
+    CsvObserver<Heave<>> csv(path);
+    auto sys = make_system(m, [](double t) {
+      return Vector4<double>(0, 0, t <= 1.0 ? 1.0 : std::numeric_limits<double>::quiet_NaN(), 0);
+    });
+    try {
+      simulate(sys, steppers::rk4<Heave<>>{}, Heave<>::make_state(), 0.0, 5.0, 0.1, std::ref(csv));
+      FAIL("expected a simulation_error");
+    } catch (const simulation_error& e) {
+      const std::string what = e.what();
+      CHECK(what.find("non-finite state at t = 1.1") != std::string::npos);
+      CHECK(what.find(" s: z = nan") != std::string::npos);
+      CHECK(e.time() == Approx(1.1));
+    }
+    rows = csv.rows();
+    // flushed by simulate() before rethrowing: readable while the observer is still alive
+    std::ifstream in(path);
+    std::string line, last;
+    int n = 0;
+    while (std::getline(in, line)) {
+      if (n == 0) CHECK(line == "t,x,y,z,phi,theta,psi,u,v,w,p,q,r");
+      last = line;
+      ++n;
+    }
+    CHECK(n == static_cast<int>(rows) + 1);
+    CHECK(last.rfind("1,", 0) == 0);  // the last good row, t = 1.0, complete
+    CHECK(std::count(last.begin(), last.end(), ',') == 12);
+  }
+  CHECK(rows == 11);
+  std::remove(path.c_str());
+}
+
+TEST_CASE("Euler attitude near theta = 90 deg stops with a clear error; the quaternion does not") {
+  Vector6<double> eta = Vector6<double>::Zero(), nu = Vector6<double>::Zero();
+  eta(4) = 1.2;   // pitched 69 deg nose up ...
+  nu(4) = 1.0;    // ... and pitching up at 1 rad/s, without damping to stop it: a loop
+  Damping<double> d;
+  const auto v = kVehicle.with_damping(d);
+  SixDof<> e(v);
+  auto sys = make_system(e, Vector4<double>::Zero());
+  try {
+    simulate(sys, steppers::rk4<SixDof<>>{}, SixDof<>::make_state(eta, nu), 0.0, 5.0, 1e-4, NullObserver{});
+    FAIL("expected a simulation_error");
+  } catch (const simulation_error& err) {
+    CHECK(std::string(err.what()).find("Euler attitude singular") != std::string::npos);
+    CHECK(std::string(err.what()).find("QuaternionAttitude") != std::string::npos);
+    CHECK(err.time() < 1.0);
+  }
+  SixDof<double, QuaternionAttitude> q(v);
+  auto sq = make_system(q, Vector4<double>::Zero());
+  const auto r = simulate(sq, steppers::rk4<decltype(q)>{}, decltype(q)::make_state(eta, nu), 0.0, 5.0, 1e-3, NullObserver{});
+  CHECK(r.state.segment<4>(3).norm() == Approx(1.0).epsilon(1e-12));
+  // Angular momentum about the pitch axis is conserved without damping: q stays ~1 rad/s.
+  CHECK(decltype(q)::velocity(r.state)(4) == Approx(1.0).epsilon(0.05));
+}
+
+TEST_CASE("bad arguments to simulate() are refused by name") {
+  Surge<> m(kVehicle);
+  auto sys = make_system(m, Vector4<double>::Zero());
+  CHECK_THROWS_WITH_AS(simulate(sys, steppers::rk4<Surge<>>{}, Surge<>::make_state(), 0.0, 1.0, 0.0, NullObserver{}),
+                       doctest::Contains("dt: must be positive"), invalid_parameter);
+  CHECK_THROWS_WITH_AS(simulate(sys, steppers::rk4<Surge<>>{}, Surge<>::make_state(), 1.0, 0.0, 0.1, NullObserver{}),
+                       doctest::Contains("t1: must not be before t0"), invalid_parameter);
+  CHECK_THROWS_WITH_AS(CsvObserver<Surge<>>("/nonexistent-dir/x.csv"), doctest::Contains("csv: cannot open"),
+                       invalid_parameter);
+}
