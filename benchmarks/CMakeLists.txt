@@ -1,0 +1,26 @@
+# lumbricus benchmarks (Google Benchmark). Not tests: nothing here asserts a timing.
+#   lumbricus_benchmarks  the suite (derivatives, rk4 / dopri5 steps, the hand-written baseline,
+#                         the real-time loop, the circle manoeuvre, sizeof table)
+#   lumbricus_circle      the circle manoeuvre as JSON (constants, final states, timings) for the
+#                         peer script benchmarks/peers/run_peers.py
+# Run both with scripts/run-benchmarks.sh.
+find_package(benchmark REQUIRED)
+
+# -O3 on these targets only (nothing is exported). -march=native is opt-in: it changes Eigen's
+# vectorisation and alignment, so numbers taken with it are not comparable to a default build.
+option(LUMBRICUS_BENCHMARK_NATIVE "Compile the benchmarks with -march=native" OFF)
+
+add_library(lumbricus_benchmark_options INTERFACE)
+target_link_libraries(lumbricus_benchmark_options INTERFACE lumbricus::lumbricus lumbricus_warnings
+                      benchmark::benchmark Threads::Threads)
+target_compile_options(lumbricus_benchmark_options INTERFACE -O3)
+if(LUMBRICUS_BENCHMARK_NATIVE)
+  target_compile_options(lumbricus_benchmark_options INTERFACE -march=native)
+  target_compile_definitions(lumbricus_benchmark_options INTERFACE LUMBRICUS_BENCHMARK_NATIVE=1)
+endif()
+
+add_executable(lumbricus_benchmarks main.cpp bench_models.cpp bench_loop.cpp)
+target_link_libraries(lumbricus_benchmarks PRIVATE lumbricus_benchmark_options)
+
+add_executable(lumbricus_circle circle.cpp)
+target_link_libraries(lumbricus_circle PRIVATE lumbricus_benchmark_options)

@@ -1,0 +1,126 @@
+// Derivative evaluations and single steps of every model; the hand-written baseline.
+#include "common.hpp"
+
+namespace lumbricus_bench {
+namespace {
+
+template <class Model>
+void BM_derivative(benchmark::State& state) {
+  const Model m(vehicle());
+  auto x = busy_state<Model>();
+  typename Model::state_type dxdt;
+  const Vector4<double> f = forces();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    m.derivative(x, f, dxdt);
+    benchmark::DoNotOptimize(dxdt);
+  }
+  set_step_counters(state, double(state.iterations()), 0.0);
+}
+
+template <class Model>
+void BM_rk4(benchmark::State& state) {
+  const Model m(vehicle());
+  auto sys = make_system(m, forces());
+  const auto x0 = busy_state<Model>();
+  auto x = x0;
+  steppers::rk4<Model> rk4;
+  rk4.do_step(std::ref(sys), x, 0.0, kStep);  // warm-up
+  x = x0;
+  int k = 0;
+  for (auto _ : state) {
+    rk4.do_step(std::ref(sys), x, 0.0, kStep);
+    benchmark::DoNotOptimize(x);
+    if (++k == kRestart) {
+      k = 0;
+      x = x0;
+    }
+  }
+  set_step_counters(state, double(state.iterations()), kStep);
+}
+
+// One accepted step of a controlled dopri5 (rtol = atol = 1e-8); rejected trials are included
+// in the time of the accepted step that follows them.
+template <class Model>
+void BM_dopri5(benchmark::State& state) {
+  const Model m(vehicle());
+  auto sys = make_system(m, forces());
+  const auto x0 = busy_state<Model>();
+  auto x = x0;
+  auto ctrl = steppers::make_controlled<steppers::dopri5<Model>>(1e-8, 1e-8);
+  double t = 0.0, h = kStep;
+  std::int64_t accepted = 0;
+  for (auto _ : state) {
+    while (ctrl.try_step(std::ref(sys), x, t, h) != boost::numeric::odeint::success) {
+    }
+    ++accepted;
+    benchmark::DoNotOptimize(x);
+    if (t > 1.0) {  // restart every simulated second
+      x = x0;
+      t = 0.0;
+      h = kStep;
+      ctrl.reset();
+    }
+  }
+  set_step_counters(state, double(accepted), 0.0);
+}
+
+template <class Baseline, class Model>
+void BM_baseline_derivative(benchmark::State& state) {
+  const auto p = lumbricus_baseline::from_vehicle(vehicle());
+  const double f[4] = {forces()(0), forces()(1), forces()(2), forces()(3)};
+  const Baseline b{&p, f};
+  const auto xs = busy_state<Model>();
+  double x[Baseline::n], dx[Baseline::n];
+  for (int i = 0; i < Baseline::n; ++i) x[i] = xs(i);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    b(x, dx);
+    benchmark::DoNotOptimize(dx);
+  }
+  set_step_counters(state, double(state.iterations()), 0.0);
+}
+
+template <class Baseline, class Model>
+void BM_baseline_rk4(benchmark::State& state) {
+  const auto p = lumbricus_baseline::from_vehicle(vehicle());
+  const double f[4] = {forces()(0), forces()(1), forces()(2), forces()(3)};
+  const Baseline b{&p, f};
+  const auto xs = busy_state<Model>();
+  double x0[Baseline::n], x[Baseline::n];
+  for (int i = 0; i < Baseline::n; ++i) x[i] = x0[i] = xs(i);
+  int k = 0;
+  for (auto _ : state) {
+    lumbricus_baseline::rk4_step(b, x, kStep);
+    benchmark::DoNotOptimize(x);
+    if (++k == kRestart) {
+      k = 0;
+      for (int i = 0; i < Baseline::n; ++i) x[i] = x0[i];
+    }
+  }
+  set_step_counters(state, double(state.iterations()), kStep);
+}
+
+#define LUMBRICUS_MODEL_BENCHMARKS(M, NAME)                                   \
+  BENCHMARK(BM_derivative<M>)->Name("derivative/" NAME);                      \
+  BENCHMARK(BM_rk4<M>)->Name("rk4/" NAME);                                    \
+  BENCHMARK(BM_dopri5<M>)->Name("dopri5_controlled/" NAME)
+
+LUMBRICUS_MODEL_BENCHMARKS(Surge<>, "Surge");
+LUMBRICUS_MODEL_BENCHMARKS(Heave<>, "Heave");
+LUMBRICUS_MODEL_BENCHMARKS(SurgeYaw<>, "SurgeYaw");
+LUMBRICUS_MODEL_BENCHMARKS(Planar<>, "Planar");
+LUMBRICUS_MODEL_BENCHMARKS(Vertical<>, "Vertical");
+LUMBRICUS_MODEL_BENCHMARKS(SixDof<>, "SixDofEuler");
+LUMBRICUS_MODEL_BENCHMARKS(SixDofQ, "SixDofQuaternion");
+
+BENCHMARK(BM_baseline_derivative<lumbricus_baseline::SurgeYaw, SurgeYaw<>>)
+    ->Name("derivative_baseline/SurgeYaw");
+BENCHMARK(BM_baseline_rk4<lumbricus_baseline::SurgeYaw, SurgeYaw<>>)->Name("rk4_baseline/SurgeYaw");
+BENCHMARK(BM_baseline_derivative<lumbricus_baseline::SixDofEuler, SixDof<>>)
+    ->Name("derivative_baseline/SixDofEuler");
+BENCHMARK(BM_baseline_rk4<lumbricus_baseline::SixDofEuler, SixDof<>>)
+    ->Name("rk4_baseline/SixDofEuler");
+
+}  // namespace
+}  // namespace lumbricus_bench

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Builds and runs the lumbricus benchmarks, then the peer comparison (SciPy solve_ivp RK45 and
+# GNU Octave ode45 on the circle manoeuvre). Installs what is missing (libbenchmark-dev,
+# python3-scipy, octave) through scripts/install-deps.sh; if Octave cannot be installed the
+# peer script says so and compares with SciPy only.
+# Usage: scripts/run-benchmarks.sh [build-dir] [extra Google Benchmark flags...]
+#   LUMBRICUS_BENCH_REPETITIONS (default 5): repetitions, interleaved, medians reported.
+# Outputs: the console tables, <build-dir>/benchmarks.json (Google Benchmark JSON),
+#          <build-dir>/peers.txt.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${1:-$root/build-bench}"
+shift || true
+"$root/scripts/install-deps.sh" python3-scipy python3-numpy \
+  || echo "lumbricus: could not install python3-scipy" >&2
+"$root/scripts/install-deps.sh" octave \
+  || echo "lumbricus: could not install octave; the peer comparison will use SciPy only" >&2
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DLUMBRICUS_BUILD_BENCHMARKS=ON \
+  -DLUMBRICUS_BUILD_TESTS=OFF -DLUMBRICUS_BUILD_EXAMPLES=OFF >/dev/null
+cmake --build "$build" --target lumbricus_benchmarks lumbricus_circle --parallel "$(nproc)"
+echo "== machine"
+lscpu | head -20 | grep -E "Model name|^CPU\(s\)|Thread|MHz" || true
+echo "== lumbricus benchmarks"
+reps="${LUMBRICUS_BENCH_REPETITIONS:-5}"
+"$build/benchmarks/lumbricus_benchmarks" --benchmark_repetitions="$reps" \
+  --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true \
+  --benchmark_min_time=0.2 --benchmark_out="$build/benchmarks.json" \
+  --benchmark_out_format=json "$@"
+echo "== peers (circle manoeuvre)"
+# Debian's python3 (python3-scipy), not a python3 that may shadow it on PATH.
+py=/usr/bin/python3
+[ -x "$py" ] || py=python3
+"$py" "$root/benchmarks/peers/run_peers.py" "$build/benchmarks/lumbricus_circle" \
+  | tee "$build/peers.txt"
