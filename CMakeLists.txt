@@ -31,7 +31,7 @@ if(LUMBRICUS_IS_TOP_LEVEL)
   target_compile_options(lumbricus_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
                          -Wno-deprecated-declarations
                          # GCC 12 false positives on copies of odeint steppers holding Eigen states
-                         -Wno-maybe-uninitialized)
+                         -Wno-maybe-uninitialized -Wno-uninitialized)
   find_package(Threads REQUIRED)
 endif()
 

@@ -64,10 +64,10 @@ public:
     int n = std::snprintf(buf, sizeof buf, "%.10g", detail::value_of(t));
     for (int i = 0; i < 6; ++i)
       n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.10g",
-                         detail::value_of(eta(i)));
+                         detail::value_of(eta(i)) + 0.0);
     for (int i = 0; i < 6; ++i)
       n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ",%.10g",
-                         detail::value_of(nu(i)));
+                         detail::value_of(nu(i)) + 0.0);
     buf[n++] = '\n';
     out_.write(buf, n);
     ++rows_;
