@@ -63,3 +63,16 @@ if(LUMBRICUS_PACKAGE_TESTS)
   set_tests_properties("package: find_package consumer of the install tree"
     "package: consumer with a missing dependency fails in CMake" PROPERTIES RESOURCE_LOCK install_tree)
 endif()
+
+# The README's usage example, extracted from README.md and compiled and run as a test.
+file(READ ${PROJECT_SOURCE_DIR}/README.md lumbricus_readme)
+string(REGEX MATCH "<!-- readme-example[^\n]*\n```cpp\n(.*)" _ "${lumbricus_readme}")
+string(REGEX REPLACE "\n```.*" "\n" lumbricus_readme_code "${CMAKE_MATCH_1}")
+if(NOT lumbricus_readme_code)
+  message(FATAL_ERROR "README.md: no <!-- readme-example --> cpp block found")
+endif()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp "${lumbricus_readme_code}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
+add_executable(readme_example ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp)
+target_link_libraries(readme_example PRIVATE lumbricus_test_options)
+add_test(NAME "readme: usage example compiles and runs" COMMAND readme_example)
