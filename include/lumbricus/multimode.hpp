@@ -1,0 +1,11 @@
+#pragma once
+/// @file
+/// @brief Module umbrella: the multi-mode transition (design.md section 6, Fig. 10 of the
+/// paper): modes, located crawl events, the crawl -> expand -> swim mission, its CSV output and
+/// the paper's scenario.
+
+#include <lumbricus/multimode/crossing.hpp>
+#include <lumbricus/multimode/csv.hpp>
+#include <lumbricus/multimode/fang2021_transition.hpp>
+#include <lumbricus/multimode/mode.hpp>
+#include <lumbricus/multimode/transition.hpp>
