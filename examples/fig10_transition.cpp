@@ -1,0 +1,135 @@
+// Fig. 10 of the paper: the robot crawls out of the 1.8 m pipe with gait (k, nA, nR) = (1, 1, 1)
+// (fitted stroke efficiency, 7.13 mm/s), expands its left/right propellers when the propeller
+// module passes the pipe mouth, then swims forward with F_L = F_R = 0.3 N (the forward test of
+// Fig. 12c). The paper gives the sequence, not numbers: crawl in the pipe at moments A, B, C,
+// propellers expanded at D, swimming forward until E. Prints the located event times and the
+// table of the five moments; the scenario's assumptions are listed in
+// include/lumbricus/multimode/fang2021_transition.hpp.
+//
+//   fig10_transition [--swim SECONDS] [--csv FILE] [--png FILE]
+//
+// --csv writes t,mode,x,y,z,psi,u,speed,deployment,module_x (multimode/csv.hpp); --png plots
+// with gnuplot through examples/scripts/plot_fig10.sh; without gnuplot the example says so and
+// still succeeds.
+#include <lumbricus/lumbricus.hpp>
+#include <lumbricus/multimode.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+namespace {
+
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// Runs examples/scripts/plot_fig10.sh; a missing gnuplot or script is reported, not fatal.
+void plot(const std::string& csv, const std::string& png) {
+  const std::filesystem::path script =
+      std::filesystem::path(__FILE__).parent_path() / "scripts" / "plot_fig10.sh";
+  if (!std::filesystem::exists(script)) {
+    std::cout << "png: skipped (" << script.string() << " not found)\n";
+    return;
+  }
+  std::cout.flush();
+  std::fflush(stdout);
+  const std::string command =
+      "sh " + quoted(script.string()) + " " + quoted(csv) + " " + quoted(png);
+  if (std::system(command.c_str()) != 0) std::cout << "png: not written (see the message above)\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  namespace fig10 = lumbricus::fang2021_transition;
+  std::string csv_path, png_path;
+  double swim = fig10::swim_duration;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      std::cout << "usage: fig10_transition [--swim SECONDS] [--csv FILE] [--png FILE]\n";
+      return 0;
+    }
+    if ((arg == "--csv" || arg == "--png" || arg == "--swim") && i + 1 < argc) {
+      const std::string value = argv[++i];
+      if (arg == "--csv") csv_path = value;
+      if (arg == "--png") png_path = value;
+      if (arg == "--swim") {
+        char* end = nullptr;
+        swim = std::strtod(value.c_str(), &end);
+        if (end == value.c_str() || *end != '\0' || !(swim >= 0.0) || swim > 1e6) {
+          std::cerr << "fig10_transition: --swim: must be a number of seconds in [0, 1e6] (got '"
+                    << value << "')\n";
+          return 2;
+        }
+      }
+      continue;
+    }
+    std::cerr << "fig10_transition: " << arg
+              << (arg == "--csv" || arg == "--png" || arg == "--swim" ? ": missing value\n"
+                                                                       : ": unknown flag\n");
+    return 2;
+  }
+
+  using Model = lumbricus::SurgeYaw<double>;
+  const lumbricus::Transition<Model> mission = fig10::transition<Model>(swim);
+  const auto tr = mission.run(fig10::forward_forces());
+  const fig10::Fig10Summary summary = fig10::fig10_summary<Model>(swim);
+
+  std::printf("Fig. 10: crawl out of the %.1f m pipe, expand, swim (SurgeYaw, rk4, h = %.2f s)\n",
+              fig10::pipe_length, fig10::sample_interval);
+  std::printf("crawl: gait (1, 1, 1), eta = %.4f -> %.3f mm/s (paper: %.2f mm/s); robot %.2f m, "
+              "head at x = %.2f m, mouth at x = %.2f m\n",
+              lumbricus::fang2021_gait::stroke_efficiency, 1000 * summary.crawl_speed,
+              1000 * lumbricus::fang2021_gait::measured_speed, fig10::body_length,
+              fig10::head_start, fig10::pipe_mouth);
+  std::printf("propeller module %.2f m behind the head: %.3f m to the mouth\n", fig10::station,
+              mission.setup().exit_distance());
+  std::printf("events: exit (module at the mouth) t = %.9f s, expanded t = %.9f s "
+              "(T_e = %.1f s), end t = %.3f s\n",
+              summary.exit_time, summary.expanded_time, fig10::expansion_time, summary.end_time);
+  std::printf("swim: F_L = F_R = %.1f N from u = %.4f m/s (the crawl's) -> u = %.4f m/s after "
+              "%.1f s, %.3f m swum (steady: paper ODE45 %.3f m/s)\n\n",
+              fig10::forward_thrust, summary.switch_speed, summary.speed_after,
+              summary.swim_seconds, summary.distance_swum, summary.steady_speed);
+
+  struct Moment {
+    const char* name;
+    const char* paper;
+    const lumbricus::TransitionSample<double>* sample;
+  };
+  const Moment moments[] = {
+      {"A", "crawling in the pipe", &tr.samples.front()},
+      {"B", "crawling in the pipe", &tr.at_or_after(0.5 * tr.exit_time)},
+      {"C", "in the pipe, module at the mouth", &tr.at_exit()},
+      {"D", "propellers expanded", &tr.at_expanded()},
+      {"E", "swimming forward", &tr.samples.back()},
+  };
+  std::printf("moment  paper                          t [s]      mode       x [m]   module_x [m]"
+              "  u [m/s]   deployment\n");
+  for (const Moment& m : moments)
+    std::printf("%-7s %-30s %10.4f  %-10s %7.4f  %7.4f       %8.5f  %5.3f\n", m.name, m.paper,
+                m.sample->t, std::string(lumbricus::to_string(m.sample->mode)).c_str(),
+                m.sample->position(0), m.sample->module_x, m.sample->u, m.sample->deployment);
+
+  const bool temporary = csv_path.empty() && !png_path.empty();
+  if (temporary)
+    csv_path = (std::filesystem::temp_directory_path() / "lumbricus_fig10.csv").string();
+  if (!csv_path.empty()) {
+    try {
+      lumbricus::write_csv(csv_path, tr);
+    } catch (const lumbricus::invalid_parameter& e) {
+      std::cerr << "fig10_transition: --csv: " << e.what() << '\n';
+      return 1;
+    }
+    if (!temporary) std::cout << "csv: " << csv_path << '\n';
+  }
+  if (!png_path.empty()) plot(csv_path, png_path);
+  if (temporary) std::filesystem::remove(csv_path);
+  return 0;
+}
