@@ -1,16 +1,26 @@
 // The circle manoeuvre for the peer comparison (benchmarks/peers/run_peers.py): prints JSON with
 // the SurgeYaw constants of the fang2021 preset (so the peers do not retype them), the final
-// state of lumbricus at each tolerance, and its wall time per manoeuvre (median of batches).
+// state of lumbricus at each tolerance, and its CPU time per manoeuvre (median of batches).
+// CPU time (CLOCK_PROCESS_CPUTIME_ID), like the peers' process time: on a shared machine it is
+// far less sensitive to other processes than wall time.
+#include <time.h>
+
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <vector>
 
 #include "common.hpp"
 
+namespace {
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+}  // namespace
+
 int main() {
   using namespace lumbricus_bench;
-  using clock = std::chrono::steady_clock;
   const auto& v = vehicle();
   const SurgeYaw<> m(v);
   const auto& B = v.thrusters().matrix();
@@ -28,19 +38,19 @@ int main() {
     // Batches of n runs lasting >= 20 ms each; the median batch gives the time per run.
     std::size_t n = 1;
     for (;;) {
-      const auto t0 = clock::now();
+      const double t0 = cpu_seconds();
       for (std::size_t k = 0; k < n; ++k) r = circle(m, rtol, atol);
-      if (clock::now() - t0 > std::chrono::milliseconds(20)) break;
+      if (cpu_seconds() - t0 > 0.02) break;
       n *= 2;
     }
     std::vector<double> per_run;
     for (int b = 0; b < 9; ++b) {
-      const auto t0 = clock::now();
+      const double t0 = cpu_seconds();
       for (std::size_t k = 0; k < n; ++k) {
         r = circle(m, rtol, atol);
         benchmark::DoNotOptimize(r.state);
       }
-      per_run.push_back(std::chrono::duration<double>(clock::now() - t0).count() / double(n));
+      per_run.push_back((cpu_seconds() - t0) / double(n));
     }
     std::sort(per_run.begin(), per_run.end());
     std::printf("    {\"rtol\": %g, \"atol\": %g, \"seconds\": %.6e, \"steps\": %zu, "

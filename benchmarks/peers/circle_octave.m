@@ -1,7 +1,7 @@
 % The circle manoeuvre (60 s, SurgeYaw, fang2021 preset) with GNU Octave's ode45, timed.
 % Called by run_peers.py as:
 %   octave-cli --no-gui --quiet circle_octave.m m_u m_r X_uu N_rr L_L L_R F_L F_R t1 rtol atol reps
-% Prints one line: "seconds x y psi u r steps" (median wall time of reps runs, final state).
+% Prints one line: "seconds x y psi u r steps" (median CPU time of reps runs, final state).
 1;
 function dy = surge_yaw(~, y, c)
   % d/dt [x y psi u r]; c = [m_u m_r X_uu N_rr L_L L_R F_L F_R]
@@ -18,8 +18,8 @@ opts = odeset('RelTol', rtol, 'AbsTol', atol);
 f = @(t, y) surge_yaw(t, y, c);
 times = zeros(reps, 1);
 for k = 1:reps
-  tic;
+  t0 = cputime();
   [t, y] = ode45(f, [0 t1], zeros(5, 1), opts);
-  times(k) = toc;
+  times(k) = cputime() - t0;
 end
 printf('%.6e %.17g %.17g %.17g %.17g %.17g %d\n', median(times), y(end, :), numel(t) - 1);

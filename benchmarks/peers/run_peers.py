@@ -4,8 +4,9 @@
 The same work as lumbricus_circle (SurgeYaw, fang2021 preset, F_L = 10 N, F_R = -5 N, from
 rest, 60 s) at rtol 1e-3 / atol 1e-6 (ode45's defaults) and rtol 1e-10 / atol 1e-12. The
 constants come from the lumbricus_circle binary (read from the library's preset, not retyped).
-For each peer and tolerance: wall time per manoeuvre (median of repeats), speed ratio
-peer / lumbricus, and agreement of the final state with lumbricus.
+For each peer and tolerance: CPU time of the process per manoeuvre (median of repeats; CPU
+time rather than wall time because the machine is shared), speed ratio peer / lumbricus, and
+agreement of the final state with lumbricus.
 
 Agreement: e_i = |x_i - x_ref_i| / max(1, |x_ref_i|) over the state [x y psi u r], with x_ref
 lumbricus's final state at the tight tolerance; a solver agrees at tolerance rtol if
@@ -47,9 +48,9 @@ def run_scipy(c, rtol, atol):
     times, sol = [], None
     reps = 7 if rtol > 1e-6 else 3
     for _ in range(reps):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         sol = solve_ivp(f, (0.0, c["t1"]), [0.0] * 5, method="RK45", rtol=rtol, atol=atol)
-        times.append(time.perf_counter() - t0)
+        times.append(time.process_time() - t0)
     assert sol.success, sol.message
     return statistics.median(times), list(sol.y[:, -1]), len(sol.t) - 1
 
@@ -101,7 +102,7 @@ def main():
                 results.append(("Octave ode45",) + o)
         print(f"\nrtol {rtol:g}, atol {atol:g}  (agreement limit: max rel. error vs lumbricus "
               f"tight <= {limit:g})")
-        print(f"  {'solver':<18} {'time/run':>12} {'steps':>6} {'vs lumbricus':>13} "
+        print(f"  {'solver':<18} {'cpu/run':>12} {'steps':>6} {'vs lumbricus':>13} "
               f"{'err vs ref':>11} {'err vs lum':>11}  final [x y psi u r]")
         for name, t, state, steps in results:
             e_ref = error(state, ref)
