@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     }
     std::cerr << "fig10_transition: " << arg
               << (arg == "--csv" || arg == "--png" || arg == "--swim" ? ": missing value\n"
-                                                                       : ": unknown flag\n");
+                                                                      : ": unknown flag\n");
     return 2;
   }
 
@@ -83,20 +83,23 @@ int main(int argc, char** argv) {
 
   std::printf("Fig. 10: crawl out of the %.1f m pipe, expand, swim (SurgeYaw, rk4, h = %.2f s)\n",
               fig10::pipe_length, fig10::sample_interval);
-  std::printf("crawl: gait (1, 1, 1), eta = %.4f -> %.3f mm/s (paper: %.2f mm/s); robot %.2f m, "
-              "head at x = %.2f m, mouth at x = %.2f m\n",
-              lumbricus::fang2021_gait::stroke_efficiency, 1000 * summary.crawl_speed,
-              1000 * lumbricus::fang2021_gait::measured_speed, fig10::body_length,
-              fig10::head_start, fig10::pipe_mouth);
+  std::printf(
+      "crawl: gait (1, 1, 1), eta = %.4f -> %.3f mm/s (paper: %.2f mm/s); robot %.2f m, "
+      "head at x = %.2f m, mouth at x = %.2f m\n",
+      lumbricus::fang2021_gait::stroke_efficiency, 1000 * summary.crawl_speed,
+      1000 * lumbricus::fang2021_gait::measured_speed, fig10::body_length, fig10::head_start,
+      fig10::pipe_mouth);
   std::printf("propeller module %.2f m behind the head: %.3f m to the mouth\n", fig10::station,
               mission.setup().exit_distance());
-  std::printf("events: exit (module at the mouth) t = %.9f s, expanded t = %.9f s "
-              "(T_e = %.1f s), end t = %.3f s\n",
-              summary.exit_time, summary.expanded_time, fig10::expansion_time, summary.end_time);
-  std::printf("swim: F_L = F_R = %.1f N from u = %.4f m/s (the crawl's) -> u = %.4f m/s after "
-              "%.1f s, %.3f m swum (steady: paper ODE45 %.3f m/s)\n\n",
-              fig10::forward_thrust, summary.switch_speed, summary.speed_after,
-              summary.swim_seconds, summary.distance_swum, summary.steady_speed);
+  std::printf(
+      "events: exit (module at the mouth) t = %.9f s, expanded t = %.9f s "
+      "(T_e = %.1f s), end t = %.3f s\n",
+      summary.exit_time, summary.expanded_time, fig10::expansion_time, summary.end_time);
+  std::printf(
+      "swim: F_L = F_R = %.1f N from u = %.4f m/s (the crawl's) -> u = %.4f m/s after "
+      "%.1f s, %.3f m swum (steady: paper ODE45 %.3f m/s)\n\n",
+      fig10::forward_thrust, summary.switch_speed, summary.speed_after, summary.swim_seconds,
+      summary.distance_swum, summary.steady_speed);
 
   struct Moment {
     const char* name;
@@ -110,8 +113,9 @@ int main(int argc, char** argv) {
       {"D", "propellers expanded", &tr.at_expanded()},
       {"E", "swimming forward", &tr.samples.back()},
   };
-  std::printf("moment  paper                          t [s]      mode       x [m]   module_x [m]"
-              "  u [m/s]   deployment\n");
+  std::printf(
+      "moment  paper                          t [s]      mode       x [m]   module_x [m]"
+      "  u [m/s]   deployment\n");
   for (const Moment& m : moments)
     std::printf("%-7s %-30s %10.4f  %-10s %7.4f  %7.4f       %8.5f  %5.3f\n", m.name, m.paper,
                 m.sample->t, std::string(lumbricus::to_string(m.sample->mode)).c_str(),

@@ -34,29 +34,63 @@ void* checked(void* p) {
   return p;
 }
 }  // namespace
-void* operator new(std::size_t n) { return checked(counted(n)); }
-void* operator new[](std::size_t n) { return checked(counted(n)); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return counted(n); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return counted(n); }
-void* operator new(std::size_t n, std::align_val_t a) { return checked(counted(n, a)); }
-void* operator new[](std::size_t n, std::align_val_t a) { return checked(counted(n, a)); }
+void* operator new(std::size_t n) {
+  return checked(counted(n));
+}
+void* operator new[](std::size_t n) {
+  return checked(counted(n));
+}
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  return counted(n);
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
+  return counted(n);
+}
+void* operator new(std::size_t n, std::align_val_t a) {
+  return checked(counted(n, a));
+}
+void* operator new[](std::size_t n, std::align_val_t a) {
+  return checked(counted(n, a));
+}
 void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
   return counted(n, a);
 }
 void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
   return counted(n, a);
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
 void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept {
   std::free(p);
 }
@@ -92,10 +126,9 @@ TransitionSetup<Scalar> small_setup() {
 }
 
 template <class Model, class Profile = CosineRamp>
-Transition<Model, Profile> small_transition(const GaitKinematics<typename Model::scalar_type,
-                                                                 Profile>& crawl,
-                                            TransitionSetup<typename Model::scalar_type> s =
-                                                small_setup<typename Model::scalar_type>()) {
+Transition<Model, Profile> small_transition(
+    const GaitKinematics<typename Model::scalar_type, Profile>& crawl,
+    TransitionSetup<typename Model::scalar_type> s = small_setup<typename Model::scalar_type>()) {
   using S = typename Model::scalar_type;
   return Transition<Model, Profile>(crawl, s, presets::fang2021<S>(),
                                     presets::fang2021_propellers<S>());
@@ -348,9 +381,8 @@ TYPE_TO_STRING(SixDof<double>);
 using QuaternionSixDof = SixDof<double, QuaternionAttitude>;
 TYPE_TO_STRING(QuaternionSixDof);
 
-TEST_CASE_TEMPLATE("transition: any swimming model with surge", M, Surge<double>,
-                   SurgeYaw<double>, Planar<double>, Vertical<double>, SixDof<double>,
-                   QuaternionSixDof) {
+TEST_CASE_TEMPLATE("transition: any swimming model with surge", M, Surge<double>, SurgeYaw<double>,
+                   Planar<double>, Vertical<double>, SixDof<double>, QuaternionSixDof) {
   const auto mission = small_transition<M>(paper_crawl());
   const auto tr = mission.run(fang2021_transition::forward_forces());
   const auto& end = tr.samples.back();
@@ -372,18 +404,17 @@ TEST_CASE("transition: float scalar") {
   const Transition<SurgeYaw<float>> mission(crawl, small_setup<float>(), presets::fang2021<float>(),
                                             presets::fang2021_propellers<float>());
   const double P = 0.3859 * 0.02773 * 4 / 6;
-  CHECK(mission.exit_time() == doctest::Approx(analytic_crossing(0.1234, P, 1.0, true))
-                                   .epsilon(1e-5));
+  CHECK(mission.exit_time() ==
+        doctest::Approx(analytic_crossing(0.1234, P, 1.0, true)).epsilon(1e-5));
   const auto tr = mission.run(fang2021_transition::forward_forces<float>());
   CHECK(tr.samples.back().u > 0.3f);
 }
 
 TEST_CASE("transition: a gait that cannot anchor never exits, and says so") {
   // The experiment's segments in a 200 mm pipe: the contracted segments do not reach the wall.
-  const PipeCrawler<double> loose(fang2021_gait::ExperimentGait{},
-                                  fang2021_gait::segment_geometry(), fang2021_gait::stroke,
-                                  fang2021_gait::actuation_time, 0.200,
-                                  fang2021_gait::stroke_efficiency);
+  const PipeCrawler<double> loose(
+      fang2021_gait::ExperimentGait{}, fang2021_gait::segment_geometry(), fang2021_gait::stroke,
+      fang2021_gait::actuation_time, 0.200, fang2021_gait::stroke_efficiency);
   REQUIRE_FALSE(loose.anchors());
   CHECK_FALSE(crossing_time(loose.kinematics(), 0.1).has_value());
   try {
@@ -395,13 +426,12 @@ TEST_CASE("transition: a gait that cannot anchor never exits, and says so") {
     CHECK(std::string(e.what()).find("never reach the pipe mouth") != std::string::npos);
     CHECK(std::string(e.what()).find("anchoring") != std::string::npos);
   }
-  const auto unanchored = GaitKinematics<double>::unanchored(fang2021_gait::ExperimentGait{},
-                                                            0.02773, 1.0);
+  const auto unanchored =
+      GaitKinematics<double>::unanchored(fang2021_gait::ExperimentGait{}, 0.02773, 1.0);
   CHECK_THROWS_AS(small_transition<SurgeYaw<>>(unanchored), invalid_parameter);
   // The experiment's own pipe anchors and exits.
   CHECK_NOTHROW((void)Transition<SurgeYaw<>>(fang2021_gait::experiment_crawler(), small_setup(),
-                                             presets::fang2021(),
-                                             presets::fang2021_propellers()));
+                                             presets::fang2021(), presets::fang2021_propellers()));
 }
 
 TEST_CASE("transition: bad parameters are named") {
@@ -458,8 +488,8 @@ TEST_CASE("transition: bad parameters are named") {
 TEST_CASE("transition: zero swim duration ends at the expansion") {
   auto s = small_setup();
   s.swim_duration = 0.0;
-  const auto tr = small_transition<SurgeYaw<>>(paper_crawl(), s)
-                      .run(fang2021_transition::forward_forces());
+  const auto tr =
+      small_transition<SurgeYaw<>>(paper_crawl(), s).run(fang2021_transition::forward_forces());
   CHECK(tr.expanded_index + 1 == tr.samples.size());
   CHECK(tr.samples.back().mode == Mode::swimming);
   CHECK(tr.end_time == tr.expanded_time);
@@ -482,8 +512,8 @@ TEST_CASE("transition: sampling does not allocate (only the reserved trajectory)
 }
 
 TEST_CASE("transition: CSV has the documented header and one line per sample") {
-  const auto tr = small_transition<SurgeYaw<>>(paper_crawl()).run(
-      fang2021_transition::forward_forces());
+  const auto tr =
+      small_transition<SurgeYaw<>>(paper_crawl()).run(fang2021_transition::forward_forces());
   std::ostringstream os;
   write_csv(os, tr);
   std::istringstream is(os.str());

@@ -42,8 +42,7 @@ template <class Profile, class Scalar>
     const Scalar h(1e-5);
     const Scalar lo = tau - h < Scalar(0) ? Scalar(0) : tau - h;
     const Scalar hi = tau + h > Scalar(1) ? Scalar(1) : tau + h;
-    return (Profile::template value<Scalar>(hi) - Profile::template value<Scalar>(lo)) /
-           (hi - lo);
+    return (Profile::template value<Scalar>(hi) - Profile::template value<Scalar>(lo)) / (hi - lo);
   }
 }
 

@@ -31,8 +31,7 @@
 namespace lumbricus {
 
 /// @brief The CSV header line written by `write_csv` (without the newline).
-inline constexpr const char* transition_csv_header =
-    "t,mode,x,y,z,psi,u,speed,deployment,module_x";
+inline constexpr const char* transition_csv_header = "t,mode,x,y,z,psi,u,speed,deployment,module_x";
 
 /// @brief Writes a trajectory as CSV (header `transition_csv_header`, then one line per
 /// sample) to a stream; the stream's format flags are restored afterwards.
@@ -47,8 +46,8 @@ void write_csv(std::ostream& os, const TransitionTrajectory<Scalar>& trajectory)
   os << transition_csv_header << '\n';
   for (const TransitionSample<Scalar>& s : trajectory.samples) {
     os << s.t << ',' << to_string(s.mode) << ',' << s.position(0) << ',' << s.position(1) << ','
-       << s.position(2) << ',' << s.heading << ',' << s.u << ',' << s.speed << ','
-       << s.deployment << ',' << s.module_x << '\n';
+       << s.position(2) << ',' << s.heading << ',' << s.u << ',' << s.speed << ',' << s.deployment
+       << ',' << s.module_x << '\n';
   }
   os.imbue(locale);
   os.precision(precision);

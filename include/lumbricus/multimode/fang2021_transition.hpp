@@ -4,16 +4,21 @@
 /// efficiency crawling out of the 1.8 m pipe, expanding, then swimming forward with
 /// F_L = F_R = 0.3 N (the forward test of Fig. 12c). For the examples and the showcase.
 ///
-/// | quantity | value | source |
-/// |---|---|---|
-/// | crawl | gait (1, 1, 1), N = 6, dl = 27.73 mm, dt = 1 s, eta = 0.3859 | `fang2021_gait` (sections 3.3, 4.4; Fig. 6) |
-/// | pipe | 1.8 m long, 129 mm inner diameter | section 3.3 |
-/// | body length | 1.34 m | section 2.3 |
-/// | station of the propeller module | 0.67 m behind the head | assumption: "the intermediate part is the horizontal swimming module part" (section 2.1), i.e. mid-length; the swimming modules and segments alternate along the body |
-/// | body-frame origin | 0.67 m behind the head | centre of the spheroid of the swimming model (`presets::fang2021`, a = 0.67 m) |
-/// | start | tail at the pipe entrance (x = 0), head at x = 1.34 m; mouth at x = 1.8 m | assumption: the robot starts wholly inside the pipe (moments A-C of Fig. 10 are in the pipe) |
-/// | expansion time T_e | 1 s | assumption: the paper gives none; one servo state change, as the crawl's dt ("per second to change the state") |
-/// | swimming thrust | F_L = F_R = 0.3 N | forward test, Fig. 12c (0.6 N in all, 0.374 m/s steady) |
+/// Where every number comes from:
+/// - crawl: gait (1, 1, 1), N = 6, dl = 27.73 mm, dt = 1 s, eta = 0.3859 (`fang2021_gait`;
+///   sections 3.3 and 4.4, Fig. 6);
+/// - pipe: 1.8 m long, 129 mm inner diameter (section 3.3); body length 1.34 m (section 2.3);
+/// - station of the propeller module: 0.67 m behind the head. Assumption: "the intermediate
+///   part is the horizontal swimming module part" (section 2.1), i.e. mid-length, with the
+///   swimming modules and the segments alternating along the body;
+/// - body-frame origin: 0.67 m behind the head, the centre of the swimming model's spheroid
+///   (`presets::fang2021`, a = 0.67 m); with the station there too, the module's x is the
+///   body's x;
+/// - start: tail at the pipe entrance (x = 0), head at x = 1.34 m, mouth at x = 1.8 m.
+///   Assumption: the robot starts wholly inside the pipe (moments A-C of Fig. 10 are in it);
+/// - expansion time T_e = 1 s. Assumption: the paper gives none; one servo state change, like
+///   the crawl's dt ("per second to change the state");
+/// - swimming thrust F_L = F_R = 0.3 N: the forward test of Fig. 12c (0.6 N, 0.374 m/s).
 ///
 /// With these numbers the module has 1.13 m to crawl: about 158 s at 7.133 mm/s.
 
@@ -85,17 +90,17 @@ template <class Model = SurgeYaw<double>>
 
 /// @brief The numbers of the Fig. 10 scenario, for the example's and the showcase's table.
 struct Fig10Summary {
-  double exit_time;         ///< t_exit: the propeller module passes the mouth [s] (end of C)
-  double expanded_time;     ///< t_exit + T_e: propellers expanded (moment D) [s]
-  double end_time;          ///< end of the swim (moment E) [s]
-  double exit_x;            ///< body origin's global x at the exit [m]
-  double crawl_speed;       ///< average crawl speed eta V [m/s] (paper: 7.13 mm/s)
-  double switch_speed;      ///< surge speed when swimming starts (the crawl's) [m/s]
-  double swim_seconds;      ///< time swum [s]
-  double speed_after;       ///< surge speed after swim_seconds [m/s]
-  double distance_swum;     ///< distance along x swum in swim_seconds [m]
-  double end_x;             ///< body origin's global x at the end [m]
-  double steady_speed;      ///< the paper's ODE45 steady speed at 0.6 N [m/s] (0.374)
+  double exit_time;      ///< t_exit: the propeller module passes the mouth [s] (end of C)
+  double expanded_time;  ///< t_exit + T_e: propellers expanded (moment D) [s]
+  double end_time;       ///< end of the swim (moment E) [s]
+  double exit_x;         ///< body origin's global x at the exit [m]
+  double crawl_speed;    ///< average crawl speed eta V [m/s] (paper: 7.13 mm/s)
+  double switch_speed;   ///< surge speed when swimming starts (the crawl's) [m/s]
+  double swim_seconds;   ///< time swum [s]
+  double speed_after;    ///< surge speed after swim_seconds [m/s]
+  double distance_swum;  ///< distance along x swum in swim_seconds [m]
+  double end_x;          ///< body origin's global x at the end [m]
+  double steady_speed;   ///< the paper's ODE45 steady speed at 0.6 N [m/s] (0.374)
 };
 
 /// @brief Runs the Fig. 10 scenario (rk4 at the sample interval) and summarises it.

@@ -102,20 +102,20 @@ struct TransitionSetup {
     auto on_body = [&](const Scalar& value, const char* name) {
       detail::require_non_negative(value, name);
       if (!(value <= body_length))
-        throw invalid_parameter(name, "must be on the body: at most body_length = " +
-                                          detail::to_string_value(body_length) +
-                                          " m behind the head (got " +
-                                          detail::to_string_value(value) + " m)");
+        throw invalid_parameter(
+            name,
+            "must be on the body: at most body_length = " + detail::to_string_value(body_length) +
+                " m behind the head (got " + detail::to_string_value(value) + " m)");
     };
     on_body(station, "station");
     on_body(origin, "origin");
     detail::require_finite(head_start, "head_start");
     detail::require_finite(pipe_mouth, "pipe_mouth");
     if (!(exit_distance() > Scalar(0)))
-      throw invalid_parameter(
-          "pipe_mouth", "must be ahead of the propeller module at t = 0 (module at x = " +
-                            detail::to_string_value(head_start - station) + " m, got " +
-                            detail::to_string_value(pipe_mouth) + " m)");
+      throw invalid_parameter("pipe_mouth",
+                              "must be ahead of the propeller module at t = 0 (module at x = " +
+                                  detail::to_string_value(head_start - station) + " m, got " +
+                                  detail::to_string_value(pipe_mouth) + " m)");
     detail::require_positive(expansion_time, "expansion_time");
     detail::require_non_negative(swim_duration, "swim_duration");
     detail::require_positive(sample_interval, "sample_interval");
@@ -127,14 +127,14 @@ struct TransitionSetup {
 /// @tparam Scalar floating-point type
 template <class Scalar = double>
 struct TransitionSample {
-  Scalar t{0};                 ///< mission time [s]
-  Mode mode{Mode::crawling};   ///< locomotion mode at t (an event instant: the mode it starts)
+  Scalar t{0};                ///< mission time [s]
+  Mode mode{Mode::crawling};  ///< locomotion mode at t (an event instant: the mode it starts)
   Vector3<Scalar> position{Vector3<Scalar>::Zero()};  ///< body-frame origin, global NED [m]
-  Scalar heading{0};           ///< yaw psi [rad] (0: along the pipe axis)
-  Scalar u{0};                 ///< surge velocity, body frame [m/s] (crawl: dX/dt)
-  Scalar speed{0};             ///< |(u, v, w)| [m/s]
-  Scalar deployment{0};        ///< left/right propeller deployment s in [0, 1] (1 expanded)
-  Scalar module_x{0};          ///< global x of the propeller module's station [m]
+  Scalar heading{0};                                  ///< yaw psi [rad] (0: along the pipe axis)
+  Scalar u{0};           ///< surge velocity, body frame [m/s] (crawl: dX/dt)
+  Scalar speed{0};       ///< |(u, v, w)| [m/s]
+  Scalar deployment{0};  ///< left/right propeller deployment s in [0, 1] (1 expanded)
+  Scalar module_x{0};    ///< global x of the propeller module's station [m]
 };
 
 /// @brief A whole transition: the samples in time order and the event times.
@@ -144,10 +144,10 @@ struct TransitionSample {
 template <class Scalar = double>
 struct TransitionTrajectory {
   std::vector<TransitionSample<Scalar>> samples;  ///< samples, strictly increasing in t
-  Scalar exit_time{0};         ///< t_exit: the propeller module passes the pipe mouth [s]
-  Scalar expanded_time{0};     ///< t_exit + T_e: propellers fully expanded, swimming starts [s]
-  Scalar end_time{0};          ///< last sample's time [s]
-  std::size_t exit_index{0};   ///< index of the sample at t_exit
+  Scalar exit_time{0};            ///< t_exit: the propeller module passes the pipe mouth [s]
+  Scalar expanded_time{0};        ///< t_exit + T_e: propellers fully expanded, swimming starts [s]
+  Scalar end_time{0};             ///< last sample's time [s]
+  std::size_t exit_index{0};      ///< index of the sample at t_exit
   std::size_t expanded_index{0};  ///< index of the sample at t_exit + T_e
 
   /// @brief The sample at the exit event (mode expanding, deployment 0).
@@ -175,7 +175,7 @@ struct TransitionTrajectory {
 /// @note Fig. 10 and section 3.4 of the paper; design.md section 6.
 template <class Model, class CrawlProfile = CosineRamp, class ExpansionProfile = CosineRamp>
 class Transition {
-public:
+ public:
   /// @brief The swimming model type.
   using model_type = Model;
   /// @brief The scalar type.
@@ -201,10 +201,10 @@ public:
   static_assert(ServoProfile<ExpansionProfile, scalar_type>,
                 "ExpansionProfile must be a servo profile (CosineRamp, Smoothstep, LinearRamp)");
 
-private:
+ private:
   using Scalar = scalar_type;
 
-public:
+ public:
   /// @brief A transition of a crawl into swimming.
   /// @param crawl the gait kinematics in the pipe (with its stroke efficiency)
   /// @param setup stations, pipe mouth and phase durations (validated)
@@ -213,9 +213,8 @@ public:
   /// @param current an ocean current acting in the swimming phase (global frame, m/s)
   /// @throws invalid_parameter naming a field of `setup`; or naming "crawl" when the gait makes
   ///         no progress in the pipe (it does not anchor), so the module never reaches the mouth
-  Transition(crawl_type crawl, TransitionSetup<Scalar> setup,
-             typename Model::vehicle_type vehicle, FourPropeller<Scalar> propellers,
-             Current<Scalar> current = {})
+  Transition(crawl_type crawl, TransitionSetup<Scalar> setup, typename Model::vehicle_type vehicle,
+             FourPropeller<Scalar> propellers, Current<Scalar> current = {})
       : crawl_(std::move(crawl)),
         setup_(validated(setup)),
         propellers_(std::move(propellers)),
@@ -383,7 +382,7 @@ public:
     return run(std::forward<Input>(forces), steppers::rk4<Model>{});
   }
 
-private:
+ private:
   static const TransitionSetup<Scalar>& validated(const TransitionSetup<Scalar>& setup) {
     setup.validate();
     return setup;
@@ -394,9 +393,10 @@ private:
         crossing_time(crawl, setup.exit_distance(), setup.time_tolerance);
     if (!t)
       throw invalid_parameter(
-          "crawl", "makes no progress in the pipe (the gait's anchoring segments do not hold "
-                   "the wall): the propeller module would never reach the pipe mouth " +
-                       detail::to_string_value(setup.exit_distance()) + " m ahead");
+          "crawl",
+          "makes no progress in the pipe (the gait's anchoring segments do not hold "
+          "the wall): the propeller module would never reach the pipe mouth " +
+              detail::to_string_value(setup.exit_distance()) + " m ahead");
     return *t;
   }
 
