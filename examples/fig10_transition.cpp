@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
   const Moment moments[] = {
       {"A", "crawling in the pipe", &tr.samples.front()},
       {"B", "crawling in the pipe", &tr.at_or_after(0.5 * tr.exit_time)},
-      {"C", "in the pipe, module at the mouth", &tr.at_exit()},
+      {"C", "module at the mouth", &tr.at_exit()},
       {"D", "propellers expanded", &tr.at_expanded()},
       {"E", "swimming forward", &tr.samples.back()},
   };
