@@ -7,10 +7,12 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -18,6 +20,7 @@
 #include <lumbricus/analysis/closed_form.hpp>
 #include <lumbricus/core/error.hpp>
 #include <lumbricus/core/types.hpp>
+#include <lumbricus/vehicle/vehicle.hpp>
 
 namespace lumbricus::analysis {
 
@@ -137,7 +140,8 @@ struct TrimResult {
   using jacobian_type = Eigen::Matrix<double, n, n>;
 
   TrimStatus status = TrimStatus::not_converged;  ///< outcome
-  std::string message;            ///< empty when converged; otherwise the reason, in words
+  std::string message;  ///< why there is no steady state; for a converged one empty or a note
+                        ///< (e.g. unstable, or a stable state preferred to Newton's unstable one)
   velocity_type velocity = velocity_type::Zero();  ///< active steady velocities
   Vector6<double> nu = Vector6<double>::Zero();    ///< full body velocity [u v w p q r]
   typename Model::state_type state;  ///< model state: reference pose + steady velocities
@@ -287,6 +291,155 @@ private:
   mutable typename Model::state_type x_;
 };
 
+struct SolveStats {
+  int iterations = 0;
+  bool diverged = false;
+};
+
+template <class Vec>
+std::string fmt_vec(const Vec& v) {
+  std::string s;
+  for (int i = 0; i < v.size(); ++i) s += (i ? ", " : "") + fmt(v(i));
+  return s;
+}
+
+/// Solves A x = b for a small fixed-size A; false when singular or non-finite. (A 1x1 system
+/// is a division: GCC 12 warns falsely inside a 1x1 FullPivLU.)
+template <class Mat, class Vec>
+bool solve_small(const Mat& A, const Vec& b, Vec& x) {
+  if constexpr (Mat::RowsAtCompileTime == 1) {
+    if (!(A(0, 0) != 0.0)) return false;
+    x(0) = b(0) / A(0, 0);
+    return std::isfinite(x(0));
+  } else {
+    const Eigen::FullPivLU<Mat> lu(A);
+    if (!lu.isInvertible()) return false;
+    x = lu.solve(b);
+    return x.allFinite();
+  }
+}
+
+/// Newton with an Armijo line search on 0.5 |F|^2 and a Levenberg-Marquardt fallback.
+template <class Eq, class Vec>
+bool newton_solve(const Eq& F, Vec& x, Vec& Fx, double tol, double h, int max_it,
+                  double div_limit, SolveStats& st) {
+  constexpr int n = Vec::RowsAtCompileTime;
+  using Mat = Eigen::Matrix<double, n, n>;
+  auto merit = [](const Vec& r) { return 0.5 * r.squaredNorm(); };
+  for (int it = 0;; ++it) {
+    if (Fx.cwiseAbs().maxCoeff() <= tol) return true;
+    if (it == max_it) return false;
+    ++st.iterations;
+    const Mat J = F.jacobian(x, h);
+    const double phi = merit(Fx);
+    const double cap = 10.0 * (1.0 + x.cwiseAbs().maxCoeff());
+    auto capped = [&](const Vec& dx) {
+      const double m = dx.cwiseAbs().maxCoeff();
+      return m > cap ? Vec(dx * (cap / m)) : dx;
+    };
+    bool stepped = false;
+    Vec newton_dx;
+    if (solve_small(J, Vec(-Fx), newton_dx)) {
+      const Vec dx = capped(newton_dx);
+      {
+        for (double a = 1.0; a >= 1.0 / 1024.0; a *= 0.5) {
+          const Vec xt = x + a * dx;
+          const Vec Ft = F(xt);
+          if (merit(Ft) <= (1.0 - 1e-4 * a) * phi) {
+            x = xt;
+            Fx = Ft;
+            stepped = true;
+            break;
+          }
+        }
+      }
+    }
+    if (!stepped) {
+      // Levenberg-Marquardt: (J^T J + mu (diag(J^T J) + I)) dx = -J^T F, mu increasing.
+      const Mat JtJ = J.transpose() * J;
+      const Vec g = J.transpose() * Fx;
+      for (double mu = 1e-6; mu <= 1e10 && !stepped; mu *= 10.0) {
+        Mat A = JtJ;
+        A.diagonal() += mu * (JtJ.diagonal() + Vec::Ones());
+        Vec lm_dx;
+        if (!solve_small(A, Vec(-g), lm_dx)) continue;
+        const Vec dx = capped(lm_dx);
+        const Vec xt = x + dx;
+        const Vec Ft = F(xt);
+        if (merit(Ft) < phi) {
+          x = xt;
+          Fx = Ft;
+          stepped = true;
+        }
+      }
+    }
+    if (!stepped) return false;  // stalled: no direction decreases the residual
+    if (!(x.cwiseAbs().maxCoeff() <= div_limit)) {
+      st.diverged = true;
+      return false;
+    }
+  }
+}
+
+/// Pseudo-transient continuation: implicit Euler steps (I / tau - J) dx = F of the velocity
+/// dynamics with the pseudo time step tau [s] grown by switched evolution relaxation
+/// (tau_k+1 = tau_k |F_k-1| / |F_k|, at most doubling), ending in Newton steps.
+template <class Eq, class Vec>
+bool ptc_solve(const Eq& F, Vec& x, Vec& Fx, double tol, double h, int max_it, double div_limit,
+               SolveStats& st) {
+  constexpr int n = Vec::RowsAtCompileTime;
+  using Mat = Eigen::Matrix<double, n, n>;
+  double tau = 0.05;
+  double prev = Fx.norm();
+  for (int it = 0;; ++it) {
+    if (Fx.cwiseAbs().maxCoeff() <= tol) return true;
+    if (it == max_it) return false;
+    ++st.iterations;
+    Mat A = -F.jacobian(x, h);
+    A.diagonal().array() += 1.0 / tau;
+    Vec dx;
+    if (!solve_small(A, Fx, dx)) {
+      tau *= 0.25;
+      if (tau < 1e-8) return false;
+      continue;
+    }
+    const Vec xt = x + dx;
+    const Vec Ft = F(xt);
+    if (!Ft.allFinite()) {
+      tau *= 0.25;
+      if (tau < 1e-8) return false;
+      continue;
+    }
+    x = xt;
+    Fx = Ft;
+    const double now = Fx.norm();
+    tau = std::min(2.0 * tau, tau * prev / std::max(now, std::numeric_limits<double>::min()));
+    tau = std::max(tau, 1e-3);
+    prev = now;
+    if (!(x.cwiseAbs().maxCoeff() <= div_limit)) {
+      st.diverged = true;
+      return false;
+    }
+  }
+}
+
+/// Eigenvalues of J and the stability class with margin margin_rel * max(1, rho).
+template <class Mat, class CVec>
+Stability classify(const Mat& J, CVec& eig, double margin_rel) {
+  if constexpr (Mat::RowsAtCompileTime == 1) {
+    eig(0) = std::complex<double>(J(0, 0), 0.0);
+  } else {
+    const Eigen::EigenSolver<Mat> es(J, false);
+    eig = es.eigenvalues();
+  }
+  const double rho = eig.cwiseAbs().maxCoeff();
+  const double margin = margin_rel * std::max(1.0, rho);
+  const double max_re = eig.real().maxCoeff();
+  return max_re < -margin ? Stability::stable
+         : max_re > margin ? Stability::unstable
+                           : Stability::marginal;
+}
+
 }  // namespace detail
 
 /// @brief The decoupled closed-form guess of a steady state: each active DOF k solves its own
@@ -353,7 +506,6 @@ template <class Model>
                 "trim() works on double or float models; cast the vehicle to double first");
   constexpr int n = Model::velocity_size;
   using Vec = Eigen::Matrix<double, n, 1>;
-  using Mat = Eigen::Matrix<double, n, n>;
   for (int i = 0; i < 6; ++i) lumbricus::detail::require_finite(options.eta(i), "options.eta");
   for (int i = 0; i < f.size(); ++i) lumbricus::detail::require_finite(f(i), "forces");
   if (options.max_iterations < 1)
@@ -384,72 +536,61 @@ template <class Model>
                                  std::numeric_limits<double>::min()});
   const double tol = rtol * scale;
   res.tolerance = tol;
-  auto merit = [](const Vec& r) { return 0.5 * r.squaredNorm(); };
-
-  bool ok = false, diverged = false;
+  detail::SolveStats stats;
+  const int max_it = options.max_iterations;
+  const double lim = options.divergence_limit;
   Vec x = guess, Fx = F(x);
-  const Vec starts[2] = {guess, zero};
-  const int n_starts = guess.isZero(0) ? 1 : 2;
-  for (int s = 0; s < n_starts && !ok; ++s) {
-    x = starts[s];
+  bool ok = detail::newton_solve(F, x, Fx, tol, h_newton, max_it, lim, stats);
+  if (!ok && !guess.isZero(0)) {
+    x = zero;
     Fx = F(x);
-    for (int it = 0; it <= options.max_iterations; ++it) {
-      if (Fx.cwiseAbs().maxCoeff() <= tol) {
-        ok = true;
+    ok = detail::newton_solve(F, x, Fx, tol, h_newton, max_it, lim, stats);
+  }
+  const double margin_rel_v = margin_rel;
+  auto stability_of = [&](const Vec& v) {
+    Eigen::Matrix<std::complex<double>, n, 1> ev;
+    return detail::classify(F.jacobian(v, h_stab), ev, margin_rel_v);
+  };
+  std::string note;
+  if (!ok || stability_of(x) == Stability::unstable) {
+    // Pseudo-transient continuation follows the (implicit Euler) transient from the guess and
+    // from rest: it settles on the steady state the robot actually reaches, where Newton may
+    // have found an unstable one (e.g. the Planar circle with the Munk moment).
+    const Vec newton_x = x, newton_F = Fx;
+    const bool newton_ok = ok;
+    bool found = false, ptc_any = false;
+    Vec ptc_x = x, ptc_F = Fx;
+    for (const Vec& start : {guess, zero}) {
+      Vec y = start, Fy = F(y);
+      if (!detail::ptc_solve(F, y, Fy, tol, h_newton, 20 * max_it, lim, stats)) continue;
+      if (stability_of(y) != Stability::unstable) {
+        x = y;
+        Fx = Fy;
+        ok = found = true;
         break;
       }
-      if (it == options.max_iterations) break;
-      ++res.iterations;
-      const Mat J = F.jacobian(x, h_newton);
-      const double phi = merit(Fx);
-      const double cap = 10.0 * (1.0 + x.cwiseAbs().maxCoeff());
-      auto capped = [&](Vec dx) {
-        const double m = dx.cwiseAbs().maxCoeff();
-        return m > cap ? Vec(dx * (cap / m)) : dx;
-      };
-      bool stepped = false;
-      const Eigen::FullPivLU<Mat> lu(J);
-      if (lu.isInvertible()) {
-        const Vec dx = capped(lu.solve(-Fx));
-        if (dx.allFinite()) {
-          // Armijo backtracking along the Newton direction (a descent direction of phi).
-          for (double a = 1.0; a >= 1.0 / 1024.0; a *= 0.5) {
-            const Vec xt = x + a * dx;
-            const Vec Ft = F(xt);
-            if (merit(Ft) <= (1.0 - 1e-4 * a) * phi) {
-              x = xt;
-              Fx = Ft;
-              stepped = true;
-              break;
-            }
-          }
-        }
-      }
-      if (!stepped) {
-        // Levenberg-Marquardt: (J^T J + mu diag(J^T J) + mu I) dx = -J^T F, mu increasing.
-        const Mat JtJ = J.transpose() * J;
-        const Vec g = J.transpose() * Fx;
-        for (double mu = 1e-6; mu <= 1e10 && !stepped; mu *= 10.0) {
-          Mat A = JtJ;
-          A.diagonal() += mu * (JtJ.diagonal() + Vec::Ones());
-          const Vec dx = capped(A.ldlt().solve(-g));
-          if (!dx.allFinite()) continue;
-          const Vec xt = x + dx;
-          const Vec Ft = F(xt);
-          if (merit(Ft) < phi) {
-            x = xt;
-            Fx = Ft;
-            stepped = true;
-          }
-        }
-      }
-      if (!stepped) break;  // stalled: no direction decreases the residual
-      if (!(x.cwiseAbs().maxCoeff() <= options.divergence_limit)) {
-        diverged = true;
-        break;
+      if (!ptc_any) {
+        ptc_any = true;
+        ptc_x = y;
+        ptc_F = Fy;
       }
     }
+    if (found && newton_ok)
+      note = "Newton from the closed-form guess found an unstable steady state (nu_a = [" +
+             detail::fmt_vec(newton_x) + "]); the stable one reached by the transient is "
+             "reported";
+    if (!found) {
+      // No stable one: report the end of the transient (the state a run from the guess
+      // would approach within its invariant subspace), else Newton's.
+      x = ptc_any ? ptc_x : newton_x;
+      Fx = ptc_any ? ptc_F : newton_F;
+      ok = ptc_any || newton_ok;
+      if (ok) note = "unstable steady state: the robot does not settle here, and no stable one "
+                     "was reached from the closed-form guess or from rest";
+    }
   }
+  const bool diverged = stats.diverged;
+  res.iterations = stats.iterations;
 
   auto finish_failure = [&](TrimStatus st, std::string why) {
     res.status = st;
@@ -509,18 +650,8 @@ template <class Model>
   res.state = F.state(x);
   res.nu = Model::velocity(res.state).template cast<double>();
   res.jacobian = F.jacobian(x, h_stab);
-  if constexpr (n == 1) {
-    res.eigenvalues(0) = std::complex<double>(res.jacobian(0, 0), 0.0);
-  } else {
-    const Eigen::EigenSolver<Mat> es(res.jacobian, false);
-    res.eigenvalues = es.eigenvalues();
-  }
-  const double rho = res.eigenvalues.cwiseAbs().maxCoeff();
-  const double margin = margin_rel * std::max(1.0, rho);
-  const double max_re = res.eigenvalues.real().maxCoeff();
-  res.stability = max_re < -margin  ? Stability::stable
-                  : max_re > margin ? Stability::unstable
-                                    : Stability::marginal;
+  res.stability = detail::classify(res.jacobian, res.eigenvalues, margin_rel);
+  res.message = note;
   if constexpr (Model::dofs::has(Dof::r))
     res.turning = turning_state(res.nu, options.zero_speed, options.zero_rate);
 
@@ -557,9 +688,10 @@ template <class Model>
     return out;
   }
   out.push_back(std::string("steady state: ") + to_string(r.status) + " after " +
-                std::to_string(r.iterations) + " Newton iterations, |nu_dot| = " +
+                std::to_string(r.iterations) + " iterations, |nu_dot| = " +
                 fmt(r.residual_norm, 3));
   if (r.status == TrimStatus::not_stationary) out.push_back("warning: " + r.message);
+  else if (!r.message.empty()) out.push_back("note: " + r.message);
   out.push_back("u = " + fmt(r.nu(0), digits) + " m/s, v = " + fmt(r.nu(1), digits) +
                 " m/s, w = " + fmt(r.nu(2), digits) + " m/s");
   out.push_back("p = " + fmt(r.nu(3), digits) + " rad/s, q = " + fmt(r.nu(4), digits) +
