@@ -76,3 +76,45 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 add_executable(readme_example ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp)
 target_link_libraries(readme_example PRIVATE lumbricus_test_options)
 add_test(NAME "readme: usage example compiles and runs" COMMAND readme_example)
+
+# Command-line tools, checked from outside: exit codes, one-line errors, CSV headers.
+if(TARGET maneuver)
+  set(cli ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake)
+  function(lumbricus_cli_test name rc)
+    cmake_parse_arguments(A "" "OUT;CSV;HEADER" "CMD" ${ARGN})
+    add_test(NAME "cli: ${name}" COMMAND ${CMAKE_COMMAND} "-DCMD=${A_CMD}" -DRC=${rc}
+             "-DOUT=${A_OUT}" "-DCSV=${A_CSV}" "-DHEADER=${A_HEADER}" -P ${cli})
+  endfunction()
+  set(m $<TARGET_FILE:maneuver>)
+  set(tmp ${CMAKE_CURRENT_BINARY_DIR})
+  lumbricus_cli_test("maneuver circle" 0 CMD ${m} --model surge-yaw --thrust 10,-5,0,0 --duration 60
+                     --csv ${tmp}/m.csv OUT "circle diameter: 1\\.73[0-9]* m"
+                     CSV ${tmp}/m.csv HEADER "t,x,y,z,phi,theta,psi,u,v,w,p,q,r")
+  lumbricus_cli_test("maneuver dopri5 six-dof-quat" 0 CMD ${m} --model six-dof-quat
+                     --thrust 1,1,0.5,0.5 --duration 5 --stepper dopri5 --rtol 1e-8 --atol 1e-10
+                     --current 0.1,0,0 --initial 0.1,0,0,0,0,0.1 OUT "final state:")
+  lumbricus_cli_test("maneuver unknown flag" 2 CMD ${m} --model surge --thrust 1,1,0,0 --duration 1 --bogus 3
+                     OUT "--bogus")
+  lumbricus_cli_test("maneuver bad model" 2 CMD ${m} --model boat --thrust 1,1,0,0 --duration 1 OUT "--model")
+  lumbricus_cli_test("maneuver malformed thrust" 2 CMD ${m} --model surge --thrust 1,x,0,0 --duration 1
+                     OUT "--thrust")
+  lumbricus_cli_test("maneuver non-finite duration" 2 CMD ${m} --model surge --thrust 1,1,0,0 --duration inf
+                     OUT "--duration")
+  lumbricus_cli_test("maneuver negative dt" 2 CMD ${m} --model surge --thrust 1,1,0,0 --duration 1 --dt -0.1
+                     OUT "--dt")
+  lumbricus_cli_test("maneuver bad stepper" 2 CMD ${m} --model surge --thrust 1,1,0,0 --duration 1 --stepper rk9
+                     OUT "--stepper")
+  lumbricus_cli_test("maneuver missing thrust" 2 CMD ${m} --model surge --duration 1 OUT "--thrust")
+  lumbricus_cli_test("maneuver short current" 2 CMD ${m} --model surge --thrust 1,1,0,0 --duration 1 --current 1,2
+                     OUT "--current")
+endif()
+if(TARGET crawl)
+  set(c $<TARGET_FILE:crawl>)
+  lumbricus_cli_test("crawl paper gait" 0 CMD ${c} --segments 6 --modules 1 --anchoring 1 --relaxing 1
+                     --csv ${CMAKE_CURRENT_BINARY_DIR}/c.csv OUT "period: 6 s"
+                     CSV ${CMAKE_CURRENT_BINARY_DIR}/c.csv HEADER "t,head,tail,mean")
+  lumbricus_cli_test("crawl impossible gait" 2 CMD ${c} --segments 2 --modules 1 --anchoring 1 --relaxing 2)
+  lumbricus_cli_test("crawl bad efficiency" 2 CMD ${c} --segments 6 --modules 1 --anchoring 1 --relaxing 1
+                     --efficiency 1.5 OUT "--efficiency")
+  lumbricus_cli_test("crawl unknown flag" 2 CMD ${c} --segments 6 --modules 1 --anchoring 1 --relaxing 1 --x 1)
+endif()

@@ -208,11 +208,22 @@ TEST_CASE("SixDof restricted to a plane reproduces Planar and Vertical to round-
     Vector6<double> eta = Vector6<double>::Zero(), nu = Vector6<double>::Zero();
     eta << 0.1, 0, 0.5, 0, 0.2, 0;
     nu << 0.2, 0, 0.05, 0, 0.05, 0;
-    auto ctrl = [](double t) { return Vector4<double>(1, 1, 1.5 * std::cos(t), 0.5); };
-    const auto xs = run_rk4(six, ctrl, SixDof<>::make_state(eta, nu), 30.0, 1e-2);
-    const auto xv = run_rk4(vertical, ctrl, Vertical<>::make_state(eta, nu), 30.0, 1e-2);
+    auto ctrl = [](double t) { return Vector4<double>(1, 1, 0.5 + 0.3 * std::cos(t), 0.5); };
+    // The Munk moment (lambda33 - lambda11) u w pitches the body over within a few seconds;
+    // the Euler six-DOF model stops at theta = 90 deg (tested elsewhere), so compare it up to
+    // 3 s, and the quaternion model through the loops for 30 s.
+    const auto xs = run_rk4(six, ctrl, SixDof<>::make_state(eta, nu), 3.0, 1e-2);
+    const auto xv = run_rk4(vertical, ctrl, Vertical<>::make_state(eta, nu), 3.0, 1e-2);
     CHECK((SixDof<>::pose(xs) - Vertical<>::pose(xv)).cwiseAbs().maxCoeff() < 1e-11);
     CHECK((SixDof<>::velocity(xs) - Vertical<>::velocity(xv)).cwiseAbs().maxCoeff() < 1e-11);
+    using Q = SixDof<double, QuaternionAttitude>;
+    const Q sixq(kVehicle);
+    const auto xq = run_rk4(sixq, ctrl, Q::make_state(eta, nu), 30.0, 1e-2);
+    const auto xv30 = run_rk4(vertical, ctrl, Vertical<>::make_state(eta, nu), 30.0, 1e-2);
+    CHECK((xq.head<3>() - Vertical<>::pose(xv30).head<3>()).cwiseAbs().maxCoeff() < 1e-8);
+    CHECK((Q::velocity(xq) - Vertical<>::velocity(xv30)).cwiseAbs().maxCoeff() < 1e-8);
+    CHECK((Q::rotation(xq) - Vertical<>::rotation(xv30)).cwiseAbs().maxCoeff() < 1e-8);
+    CHECK(std::abs(Vertical<>::pose(xv30)(4)) > 3.2);  // it really looped
   }
 }
 

@@ -216,6 +216,28 @@ TEST_CASE("damping power is non-negative and the odd extension damps reverse mot
   }
 }
 
+TEST_CASE("damping rows with held velocities equal the full damping vector") {
+  Damping<double> d;
+  std::mt19937 g(99);
+  std::uniform_real_distribution<double> c(0.1, 3.0);
+  for (const auto& e : Damping<double>::table()) d.*(e.member) = c(g);
+  for (int trial = 0; trial < 50; ++trial) {
+    Vector6<double> nu = random_vector(g, 2.0);
+    const Vector6<double> full = d.force(nu);
+    CHECK(d.force_row<0x3F, 0>(nu) == Approx(full(0)));
+    CHECK(d.force_row<0x3F, 1>(nu) == Approx(full(1)));
+    CHECK(d.force_row<0x3F, 2>(nu) == Approx(full(2)));
+    CHECK(d.force_row<0x3F, 3>(nu) == Approx(full(3)));
+    CHECK(d.force_row<0x3F, 4>(nu) == Approx(full(4)));
+    CHECK(d.force_row<0x3F, 5>(nu) == Approx(full(5)));
+    // Surge-yaw (bits u and r): v = w = p = q = 0.
+    nu(1) = nu(2) = nu(3) = nu(4) = 0;
+    const Vector6<double> sy = d.force(nu);
+    CHECK(d.force_row<0x21, 0>(nu) == Approx(sy(0)));
+    CHECK(d.force_row<0x21, 5>(nu) == Approx(sy(5)));
+  }
+}
+
 TEST_CASE("restoring vector: hand-computed cases with CG/CB offsets, Euler and matrix forms") {
   Restoring<double> g;
   g.weight = 50.0;

@@ -6,6 +6,7 @@
 #include <Eigen/LU>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 #include <lumbricus/core/error.hpp>
 #include <lumbricus/core/rotation.hpp>
@@ -94,7 +95,24 @@ public:
       M_RB_a_.col(j) = vehicle_.rigid_body().mass_matrix().col(idx(j));
       M_A_a_.col(j) = vehicle_.added_mass().matrix().col(idx(j));
     }
+    // Without a current C_RB(nu) nu + C_A(nu) nu = C_M(nu) nu with M = M_RB + M_A (C is linear
+    // in M): one Coriolis evaluation instead of two.
+    M_a_ = M_RB_a_ + M_A_a_;
+    for (int i = 0; i < velocity_size; ++i) B_a_.row(i) = vehicle_.thrusters().matrix().row(idx(i));
     Minv_ = Maa.inverse();
+    // A diagonal M_aa (the preset: r_g = 0, spheroid added mass) is solved elementwise.
+    Minv_diagonal_ = true;
+    for (int i = 0; i < velocity_size; ++i)
+      for (int j = 0; j < velocity_size; ++j)
+        if (i != j && detail::value_of(Maa(i, j)) != 0.0) Minv_diagonal_ = false;
+    // g(eta) = 0 for every attitude when W = B and r_g W = r_b B (the paper's assumption 1).
+    // Only skipped for plain floating-point scalars: an autodiff scalar keeps the derivatives
+    // of g with respect to W, B, r_g, r_b.
+    const Restoring<Scalar>& g = vehicle_.restoring();
+    has_restoring_ = true;
+    if constexpr (std::is_floating_point_v<Scalar>) {
+      has_restoring_ = !(g.weight == g.buoyancy && g.r_g * g.weight == g.r_b * g.buoyancy);
+    }
   }
 
   /// @brief The vehicle parameters.
@@ -160,40 +178,72 @@ public:
 
   /// @brief The state derivative for thrust forces f [N]: dxdt = f(x, tau = B f).
   void derivative(const state_type& x, const force_type& f, state_type& dxdt) const {
-    derivative_tau(x, vehicle_.thrusters().load(f), dxdt);
+    derivative_active(x, velocity_vector(B_a_ * f), dxdt);  // only the active rows of B f
   }
 
   /// @brief The state derivative for a generalised body load tau = [X Y Z K M N] [N, N m].
   /// Never allocates; the mass matrix is not factored here (M_aa^-1 is a member).
   void derivative_tau(const state_type& x, const Vector6<Scalar>& tau, state_type& dxdt) const {
+    velocity_vector tau_a;
+    for (int i = 0; i < velocity_size; ++i) tau_a(i) = tau(idx(i));
+    derivative_active(x, tau_a, dxdt);
+  }
+
+private:
+  using velocity_vector = Eigen::Matrix<Scalar, velocity_size, 1>;
+
+  // The derivative for the active rows tau_a of the body load.
+  void derivative_active(const state_type& x, const velocity_vector& tau_a,
+                         state_type& dxdt) const {
     Eigen::Matrix<Scalar, velocity_size, 1> nu_a = x.template tail<velocity_size>();
     const Vector6<Scalar> nu = velocity(x);
     Matrix3<Scalar> R;
-    Vector3<Scalar> angles = Vector3<Scalar>::Zero();
+    Matrix3<Scalar> T;  // Euler-rate matrix, from the same sines and cosines as R
     if constexpr (is_quaternion) {
       R = rotation_quaternion<Scalar>(x.template segment<4>(3));
+    } else if constexpr (has_theta && (has_phi || has_psi)) {
+      using std::cos;
+      using std::sin;
+      const Vector3<Scalar> a = pose_angles(x);
+      const Scalar cf = cos(a(0)), sf = sin(a(0)), ct = cos(a(1)), st = sin(a(1)),
+                   cp = cos(a(2)), sp = sin(a(2));
+      R << cp * ct, -sp * cf + cp * st * sf, sp * sf + cp * cf * st,  //
+          sp * ct, cp * cf + sf * st * sp, -cp * sf + st * sp * cf,   //
+          -st, ct * sf, ct * cf;
+      const Scalar tt = st / ct;
+      T << Scalar(1), sf * tt, cf * tt,  //
+          Scalar(0), cf, -sf,            //
+          Scalar(0), sf / ct, cf / ct;
     } else {
-      angles = pose_angles(x);
-      R = rotation_of(angles);
+      R = rotation_of(pose_angles(x));
     }
-    // Right-hand side: tau - C_RB(nu) nu - C_A(nu_r) nu_r - d(nu_r) - g(eta) + M_A nu_c_dot.
-    Vector6<Scalar> rhs = tau - coriolis_from(M_RB_a_ * nu_a, nu);
-    const Restoring<Scalar>& g = vehicle_.restoring();
+    // Right-hand side: tau - C_RB(nu) nu - C_A(nu_r) nu_r - d(nu_r) - g(eta) + M_A nu_c_dot,
+    // gathered to the active rows before it is summed (the inactive rows are then dead code).
+    Eigen::Matrix<Scalar, velocity_size, 1> rhs_a;
     if (has_current_) {
       const Vector6<Scalar> nu_c = current_.body(R);
       const Vector6<Scalar> nu_r = nu - nu_c;
+      Vector6<Scalar> rhs = -coriolis_from(M_RB_a_ * nu_a, nu);
       rhs -= coriolis_from(vehicle_.added_mass().matrix() * nu_r, nu_r);
       rhs -= vehicle_.damping().force(nu_r);
       rhs += vehicle_.added_mass().matrix() *
              current_.body_rate(R, Vector3<Scalar>(nu.template tail<3>()));
+      if (has_restoring_) rhs -= vehicle_.restoring().vector(R);
+      for (int i = 0; i < velocity_size; ++i) rhs_a(i) = tau_a(i) + rhs(idx(i));
     } else {
-      rhs -= coriolis_from(M_A_a_ * nu_a, nu);
-      rhs -= vehicle_.damping().force(nu);
+      const Vector6<Scalar> c = coriolis_from(M_a_ * nu_a, nu);
+      const velocity_vector d = active_damping(nu, std::make_integer_sequence<int, velocity_size>{});
+      for (int i = 0; i < velocity_size; ++i) rhs_a(i) = tau_a(i) - c(idx(i)) - d(i);
+      if (has_restoring_) {
+        const Vector6<Scalar> g = vehicle_.restoring().vector(R);
+        for (int i = 0; i < velocity_size; ++i) rhs_a(i) -= g(idx(i));
+      }
     }
-    rhs -= g.vector(R);
-    Eigen::Matrix<Scalar, velocity_size, 1> rhs_a;
-    for (int i = 0; i < velocity_size; ++i) rhs_a(i) = rhs(idx(i));
-    dxdt.template tail<velocity_size>() = Minv_ * rhs_a;
+    if (Minv_diagonal_) {
+      dxdt.template tail<velocity_size>() = Minv_.diagonal().cwiseProduct(rhs_a);
+    } else {
+      dxdt.template tail<velocity_size>() = Minv_ * rhs_a;
+    }
     // Kinematics eta_dot = J(eta) nu.
     const Vector3<Scalar> p_dot = R * nu.template head<3>();
     if constexpr (is_quaternion) {
@@ -203,7 +253,7 @@ public:
     } else {
       Vector3<Scalar> ang_dot;
       if constexpr (has_theta && (has_phi || has_psi)) {
-        ang_dot = euler_rate_matrix<Scalar>(angles(0), angles(1)) * nu.template tail<3>();
+        ang_dot = T * nu.template tail<3>();
       } else {
         ang_dot = nu.template tail<3>();  // T = identity when only one angle can move
       }
@@ -214,6 +264,7 @@ public:
     }
   }
 
+public:
   /// @brief Renormalises the quaternion of a state when it drifted by more than `tolerance`
   /// from unit norm; returns true if the state was changed. No-op (false) for Euler attitude.
   static bool normalize(state_type& x, double tolerance = 1e-12) {
@@ -259,6 +310,23 @@ public:
 
 private:
   static constexpr int idx(int i) { return DofSet::index[static_cast<std::size_t>(i)]; }
+
+  // Bit i set: body velocity i is active (may be non-zero); the others are held at zero.
+  static constexpr unsigned active_mask() {
+    unsigned m = 0;
+    for (int i : DofSet::index) m |= 1u << i;
+    return m;
+  }
+
+  // The damping rows of the active DOFs, with the terms of held velocities dropped at compile
+  // time (valid when nu is the body velocity itself, i.e. without a current).
+  template <int... I>
+  velocity_vector active_damping(const Vector6<Scalar>& nu,
+                                 std::integer_sequence<int, I...>) const {
+    velocity_vector d;
+    ((d(I) = vehicle_.damping().template force_row<active_mask(), idx(I)>(nu)), ...);
+    return d;
+  }
 
   static Vector3<Scalar> pose_angles(const state_type& x) {
     Vector3<Scalar> a = Vector3<Scalar>::Zero();
@@ -306,7 +374,10 @@ private:
   vehicle_type vehicle_;
   Current<Scalar> current_;
   bool has_current_ = false;
-  Eigen::Matrix<Scalar, 6, velocity_size> M_RB_a_, M_A_a_;
+  bool has_restoring_ = true;
+  bool Minv_diagonal_ = false;
+  Eigen::Matrix<Scalar, 6, velocity_size> M_RB_a_, M_A_a_, M_a_;
+  Eigen::Matrix<Scalar, velocity_size, NumThrusters> B_a_;  // active rows of the thruster map
   Eigen::Matrix<Scalar, velocity_size, velocity_size> Minv_;
 };
 

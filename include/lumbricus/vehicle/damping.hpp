@@ -64,6 +64,53 @@ struct Damping {
     return d;
   }
 
+  /// @brief Row `Row` of d(nu) when the components of nu outside the bit mask `NonZero`
+  /// (bit i: nu(i) may be non-zero) are known to be zero: the terms they multiply are dropped
+  /// at compile time. `force_row<0x3F, i>(nu) == force(nu)(i)` for any nu. The models use it
+  /// for the rows of their active DOFs (inactive velocities are held at zero).
+  template <unsigned NonZero, int Row>
+  [[nodiscard]] Scalar force_row(const Vector6<Scalar>& nu) const {
+    using std::abs;
+    static_assert(Row >= 0 && Row < 6, "Row is an index into [X Y Z K M N]");
+    constexpr bool U = NonZero & 1u, V = NonZero & 2u, W = NonZero & 4u, P = NonZero & 8u,
+                   Q = NonZero & 16u, R = NonZero & 32u;
+    const Scalar u = nu(0), v = nu(1), w = nu(2), p = nu(3), q = nu(4), r = nu(5);
+    Scalar d(0);
+    if constexpr (Row == 0) {
+      if constexpr (U) d += X_u * u + X_uu * u * abs(u);
+      if constexpr (V) d += X_vv * v * v;
+      if constexpr (R) d += X_rr * r * r;
+      if constexpr (V && R) d += X_vr * v * r;
+    } else if constexpr (Row == 1 || Row == 5) {
+      const Scalar& c_v = Row == 1 ? Y_v : N_v;
+      const Scalar& c_r = Row == 1 ? Y_r : N_r;
+      const Scalar& c_vv = Row == 1 ? Y_v_absv : N_v_absv;
+      const Scalar& c_rr = Row == 1 ? Y_r_absr : N_r_absr;
+      const Scalar& c_vr = Row == 1 ? Y_v_absr : N_v_absr;
+      if constexpr (V) d += c_v * v + c_vv * v * abs(v);
+      if constexpr (R) d += c_r * r + c_rr * r * abs(r);
+      if constexpr (V && R) d += c_vr * v * abs(r);
+    } else if constexpr (Row == 2 || Row == 4) {
+      const Scalar& c_w = Row == 2 ? Z_w : M_w;
+      const Scalar& c_aw = Row == 2 ? Z_absw : M_absw;
+      const Scalar& c_q = Row == 2 ? Z_q : M_q;
+      const Scalar& c_ww = Row == 2 ? Z_w_absw : M_w_absw;
+      const Scalar& c_w2 = Row == 2 ? Z_ww : M_ww;
+      const Scalar& c_wq = Row == 2 ? Z_w_absq : M_w_absq;
+      const Scalar& c_qq = Row == 2 ? Z_q_absq : M_q_absq;
+      if constexpr (W) {
+        const Scalar aw = abs(w);
+        d += c_w * w + c_aw * aw + c_ww * w * aw + c_w2 * w * w;
+      }
+      if constexpr (Q) d += c_q * q + c_qq * q * abs(q);
+      if constexpr (W && Q) d += c_wq * w * abs(q);
+    } else {
+      if constexpr (P) d += K_p * p + K_p_absp * p * abs(p);
+    }
+    (void)u; (void)v; (void)w; (void)p; (void)q; (void)r;
+    return d;
+  }
+
   /// @brief Sets a coefficient by its paper name ("X_uu", "Y_v|v|", "Z_|w|", "M_q|q|", ...,
   /// also accepted: "X_u|u|" for X_uu) and returns *this; validates the result.
   /// @throws invalid_parameter for an unknown name or a value breaking the sign rule.
