@@ -4,10 +4,11 @@
 //   showcase [--csv PREFIX]     (also writes the runs' CSVs with that prefix)
 //
 // Swimming (Fig. 12) with the fang2021 preset, crawling (Fig. 14, Fig. 6) with the
-// fang2021 gait constants.
+// fang2021 gait constants, the crawl -> expand -> swim transition (Fig. 10).
 #include <iostream>
 
 #include <lumbricus/gait.hpp>
+#include <lumbricus/multimode.hpp>
 
 #include "support/cli.hpp"
 #include "support/paper_swimming.hpp"
@@ -31,6 +32,19 @@ std::vector<table::Row> crawling_rows() {
                   1000 * x60 / g::measured_duration, "mm/s", "= 38.6 % of Eq. 11's 18.49 mm/s"});
   return rows;
 }
+
+std::vector<table::Row> transition_rows() {
+  namespace g = lumbricus::fang2021_gait;
+  const auto f = lumbricus::fang2021_transition::fig10_summary<>(30.0);
+  return {
+      {"Fig. 10 crawl speed before the exit, (1,1,1)", 1000 * g::measured_speed,
+       1000 * f.crawl_speed, "mm/s", "pipe 1.8 m; module at the mouth at t = " +
+                                         std::to_string(f.exit_time) + " s"},
+      {"Fig. 10 swimming speed 30 s after the expansion", lumbricus::presets::Fang2021Data::forward_speed,
+       f.speed_after, "m/s", "F_L = F_R = 0.3 N; expanded at t = " +
+                                 std::to_string(f.expanded_time) + " s; paper: steady 0.374"},
+  };
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -49,6 +63,8 @@ int main(int argc, char** argv) {
   auto rows = paper::fig12_rows(prefix);
   const auto crawl = crawling_rows();
   rows.insert(rows.end(), crawl.begin(), crawl.end());
+  const auto trans = transition_rows();
+  rows.insert(rows.end(), trans.begin(), trans.end());
   table::print(rows);
   std::cout
       << "\nNotes: the preset's damping was identified from the paper's ODE45 steady states, so\n"

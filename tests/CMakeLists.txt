@@ -41,7 +41,8 @@ foreach(src IN LISTS lumbricus_compile_fail_sources)
   target_link_libraries(compile_fail_${name} PRIVATE lumbricus::lumbricus)
   add_test(NAME "compile_fail: ${name}"
            COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target compile_fail_${name})
-  set_tests_properties("compile_fail: ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${expected}")
+  set_tests_properties("compile_fail: ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${expected}"
+                       RESOURCE_LOCK build_tree)
 endforeach()
 
 if(LUMBRICUS_PACKAGE_TESTS)

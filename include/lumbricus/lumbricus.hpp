@@ -5,7 +5,9 @@
 #include <lumbricus/core/error.hpp>
 #include <lumbricus/core/rotation.hpp>
 #include <lumbricus/core/types.hpp>
+#include <lumbricus/gait.hpp>
 #include <lumbricus/integration.hpp>
 #include <lumbricus/models.hpp>
+#include <lumbricus/multimode.hpp>
 #include <lumbricus/presets/fang2021.hpp>
 #include <lumbricus/vehicle.hpp>

@@ -36,13 +36,18 @@ public:
   explicit ThrusterArray(const std::array<Thruster<Scalar>, N>& thrusters) {
     for (int i = 0; i < N; ++i) {
       const auto& t = thrusters[static_cast<std::size_t>(i)];
-      const std::string name = "thruster[" + std::to_string(i) + "]";
+      // Names are built only on failure: constructing a thruster map never allocates.
+      auto name = [i](const char* field) {
+        return "thruster[" + std::to_string(i) + "]." + field;
+      };
       for (int k = 0; k < 3; ++k) {
-        detail::require_finite(t.position(k), name + ".position");
-        detail::require_finite(t.direction(k), name + ".direction");
+        if (!std::isfinite(detail::value_of(t.position(k))))
+          detail::require_finite(t.position(k), name("position"));
+        if (!std::isfinite(detail::value_of(t.direction(k))))
+          detail::require_finite(t.direction(k), name("direction"));
       }
       if (!(detail::value_of(t.direction.norm()) > 0.0))
-        throw invalid_parameter(name + ".direction", "must be a non-zero vector");
+        throw invalid_parameter(name("direction"), "must be a non-zero vector");
       const Vector3<Scalar> d = t.direction / t.direction.norm();
       B_.col(i).template head<3>() = d;
       B_.col(i).template tail<3>() = t.position.cross(d);
