@@ -178,3 +178,20 @@ TEST_CASE("bad arguments to simulate() are refused by name") {
   CHECK_THROWS_WITH_AS(CsvObserver<Surge<>>("/nonexistent-dir/x.csv"), doctest::Contains("csv: cannot open"),
                        invalid_parameter);
 }
+
+TEST_CASE("an initial step for adaptive runs with a long observation interval saves rejections") {
+  SurgeYaw<> m(kVehicle);
+  auto sys = make_system(m, Vector4<double>(10, -5, 0, 0));
+  auto a = steppers::make_controlled<steppers::dopri5<SurgeYaw<>>>(1e-10, 1e-10);
+  auto b = steppers::make_controlled<steppers::dopri5<SurgeYaw<>>>(1e-10, 1e-10);
+  const auto ra = simulate(sys, a, SurgeYaw<>::make_state(), 0.0, 60.0, 60.0, NullObserver{});
+  SimulationOptions o;
+  o.initial_step = 1e-2;
+  const auto rb = simulate(sys, b, SurgeYaw<>::make_state(), 0.0, 60.0, 60.0, NullObserver{}, o);
+  CHECK(ra.observations == 2);
+  CHECK(rb.rejected < ra.rejected);
+  CHECK((ra.state - rb.state).cwiseAbs().maxCoeff() < 1e-7);
+  o.initial_step = -1;
+  CHECK_THROWS_WITH_AS(simulate(sys, b, SurgeYaw<>::make_state(), 0.0, 1.0, 0.1, NullObserver{}, o),
+                       doctest::Contains("initial_step"), invalid_parameter);
+}

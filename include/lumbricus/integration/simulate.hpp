@@ -28,6 +28,10 @@ struct SimulationOptions {
   std::size_t max_rejections = 500;
   /// Quaternion drift from unit norm after which the state is renormalised.
   double normalize_tolerance = 1e-12;
+  /// First trial step of the adaptive (controlled, dense-output) steppers [s]; 0 = the
+  /// observation interval dt. A long dt with a tight tolerance otherwise starts with a run
+  /// of rejected trials.
+  double initial_step = 0.0;
 };
 
 namespace detail {
@@ -85,6 +89,10 @@ simulate(System& system, Stepper& stepper, typename std::decay_t<System>::state_
                                       detail::to_string_value(dtv) + ")");
   if (!(detail::value_of(t1) >= detail::value_of(t0)))
     throw invalid_parameter("t1", "must not be before t0");
+  if (!(options.initial_step >= 0.0) || !std::isfinite(options.initial_step))
+    throw invalid_parameter("initial_step", "must be >= 0 and finite (0: use dt)");
+  const Scalar first_step =
+      options.initial_step > 0.0 && options.initial_step < dtv ? Scalar(options.initial_step) : dt;
   SimulationResult<State, Scalar> res{x0, t0};
   State& x = res.state;
   Scalar& t = res.time;
@@ -103,7 +111,7 @@ simulate(System& system, Stepper& stepper, typename std::decay_t<System>::state_
     Model::check(x, detail::value_of(t));
     observe(x, t);
     if constexpr (detail::is_category_v<Stepper, odeint::dense_output_stepper_tag>) {
-      stepper.initialize(x, t, dt);
+      stepper.initialize(x, t, first_step);
       for (long long k = 1; k <= n_obs; ++k) {
         const Scalar tk = obs_time(k);
         while (detail::value_of(stepper.current_time()) < detail::value_of(tk)) {
@@ -119,7 +127,7 @@ simulate(System& system, Stepper& stepper, typename std::decay_t<System>::state_
         observe(x, t);
       }
     } else if constexpr (detail::is_category_v<Stepper, odeint::controlled_stepper_tag>) {
-      Scalar h = dt;
+      Scalar h = first_step;
       for (long long k = 1; k <= n_obs; ++k) {
         const Scalar tk = obs_time(k);
         std::size_t fails = 0;
