@@ -479,6 +479,15 @@ template <class Model>
 /// singular or does not descend; the iterates are capped at divergence_limit. Starts: the
 /// decoupled closed-form guess (decoupled_guess), then rest.
 ///
+/// Several steady states: when Newton fails or lands on an unstable one, pseudo-transient
+/// continuation (implicit Euler on the velocity dynamics with a growing pseudo time step,
+/// ending in Newton) is run from the guess and from rest, and the first stable (or marginal)
+/// steady state it reaches is reported, with a note naming Newton's unstable one. This is
+/// what the robot settles into: e.g. Planar at F_L = 10, F_R = -5 has an unstable left turn
+/// near the guess and a stable right turn of 0.58 m diameter, which a simulation reaches.
+/// If none is stable, the unstable state is reported (converged, stability `unstable`, a
+/// note): preferably the end of the transient, else Newton's.
+///
 /// Pose: positions and the heading never enter the velocity equations, so a steady state is a
 /// relative equilibrium (the robot moves on a line or a circle at constant body velocity).
 /// Roll and pitch enter only through g(eta) (zero for the fang2021 preset: W = B,
