@@ -223,15 +223,15 @@ private:
     if (has_current_) {
       const Vector6<Scalar> nu_c = current_.body(R);
       const Vector6<Scalar> nu_r = nu - nu_c;
-      Vector6<Scalar> rhs = -coriolis_from(M_RB_a_ * nu_a, nu);
-      rhs -= coriolis_from(vehicle_.added_mass().matrix() * nu_r, nu_r);
+      Vector6<Scalar> rhs = -coriolis_force_from_momentum<Scalar>(M_RB_a_ * nu_a, nu);
+      rhs -= coriolis_force_from_momentum<Scalar>(vehicle_.added_mass().matrix() * nu_r, nu_r);
       rhs -= vehicle_.damping().force(nu_r);
       rhs += vehicle_.added_mass().matrix() *
              current_.body_rate(R, Vector3<Scalar>(nu.template tail<3>()));
       if (has_restoring_) rhs -= vehicle_.restoring().vector(R);
       for (int i = 0; i < velocity_size; ++i) rhs_a(i) = tau_a(i) + rhs(idx(i));
     } else {
-      const Vector6<Scalar> c = coriolis_from(M_a_ * nu_a, nu);
+      const Vector6<Scalar> c = coriolis_force_from_momentum<Scalar>(M_a_ * nu_a, nu);
       const velocity_vector d = active_damping(nu, std::make_integer_sequence<int, velocity_size>{});
       for (int i = 0; i < velocity_size; ++i) rhs_a(i) = tau_a(i) - c(idx(i)) - d(i);
       if (has_restoring_) {
@@ -359,16 +359,6 @@ private:
     } else {
       return rotation_zyx<Scalar>(a(0), a(1), a(2));
     }
-  }
-
-  // C(nu) nu from a = M nu: [omega x a1 ; v x a1 + omega x a2].
-  static Vector6<Scalar> coriolis_from(const Vector6<Scalar>& a, const Vector6<Scalar>& nu) {
-    const Vector3<Scalar> v = nu.template head<3>(), w = nu.template tail<3>();
-    const Vector3<Scalar> a1 = a.template head<3>(), a2 = a.template tail<3>();
-    Vector6<Scalar> c;
-    c.template head<3>() = w.cross(a1);
-    c.template tail<3>() = v.cross(a1) + w.cross(a2);
-    return c;
   }
 
   vehicle_type vehicle_;

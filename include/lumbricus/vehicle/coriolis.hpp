@@ -27,16 +27,22 @@ Matrix6<Scalar> coriolis_matrix(const Matrix6<Scalar>& M, const Vector6<Scalar>&
   return C;
 }
 
-/// @brief The vector C(nu) nu without forming C: [omega x a1 ; v x a1 + omega x a2] [N, N m].
+/// @brief C(nu) nu from the generalised momentum a = M nu, without forming C:
+/// [omega x a1 ; v x a1 + omega x a2] [N, N m]. The models pass a = M(:, active) nu_active.
 template <class Scalar>
-Vector6<Scalar> coriolis_force(const Matrix6<Scalar>& M, const Vector6<Scalar>& nu) {
-  const Vector6<Scalar> a = M * nu;
+Vector6<Scalar> coriolis_force_from_momentum(const Vector6<Scalar>& a, const Vector6<Scalar>& nu) {
   const Vector3<Scalar> v = nu.template head<3>(), w = nu.template tail<3>();
   const Vector3<Scalar> a1 = a.template head<3>(), a2 = a.template tail<3>();
   Vector6<Scalar> c;
   c.template head<3>() = w.cross(a1);
   c.template tail<3>() = v.cross(a1) + w.cross(a2);
   return c;
+}
+
+/// @brief The vector C(nu) nu without forming C [N, N m].
+template <class Scalar>
+Vector6<Scalar> coriolis_force(const Matrix6<Scalar>& M, const Vector6<Scalar>& nu) {
+  return coriolis_force_from_momentum<Scalar>(M * nu, nu);
 }
 
 }  // namespace lumbricus
