@@ -3,21 +3,24 @@
 //   maneuver --model surge|heave|surge-yaw|planar|vertical|six-dof|six-dof-quat
 //            --thrust FL,FR,FF,FB --duration SECONDS [--dt SECONDS]
 //            [--stepper rk4|dopri5|cash-karp|fehlberg78|bulirsch-stoer] [--rtol R] [--atol A]
-//            [--current CX,CY,CZ] [--initial U,V,W,P,Q,R] [--csv FILE]
+//            [--current CX,CY,CZ] [--initial U,V,W,P,Q,R] [--csv FILE] [--trim]
 //
 // Prints the final state and, when the path turns, the fitted circle's diameter and the speed.
+// With --trim it does not simulate: it prints the steady state for the model and thrust.
 // CSV: t,x,y,z,phi,theta,psi,u,v,w,p,q,r (absent DOFs 0; positions global, velocities body).
 // Exit codes: 0 success, 2 bad arguments (one line on stderr naming the flag), 1 the run failed.
 #include <iostream>
 
 #include "support/cli.hpp"
 #include "support/swim.hpp"
+#include "support/trim.hpp"
 
 namespace {
 constexpr const char* usage =
     R"(usage: maneuver --model MODEL --thrust FL,FR,FF,FB --duration SECONDS [--dt SECONDS]
                 [--stepper rk4|dopri5|cash-karp|fehlberg78|bulirsch-stoer] [--rtol R] [--atol A]
                 [--current CX,CY,CZ] [--initial U,V,W,P,Q,R] [--csv FILE]
+       maneuver --trim --model MODEL --thrust FL,FR,FF,FB [--current CX,CY,CZ]
 
 Simulates the paper's robot (lumbricus::presets::fang2021) from rest at the origin.
   --model      surge | heave | surge-yaw | planar | vertical | six-dof | six-dof-quat
@@ -29,19 +32,29 @@ Simulates the paper's robot (lumbricus::presets::fang2021) from rest at the orig
   --current    water velocity in the global frame [m/s] (default 0,0,0)
   --initial    initial body velocities u,v,w [m/s], p,q,r [rad/s] (default 0)
   --csv        write t,x,y,z,phi,theta,psi,u,v,w,p,q,r to FILE
+  --trim       instead of simulating, print the steady state (u, v, w, p, q, r; for a turn the
+               diameter, the speed and whether it is stable), or why there is none
 Output: the final state, the speed and, when the path turns, the fitted circle diameter.
 Exit codes: 0 success, 2 bad arguments, 1 the simulation failed.
 )";
 }  // namespace
 
+int run_trim(const std::string& model, const swim::Options& o) {
+  std::cout << "model: " << model << '\n';
+  const auto lines = swim::trim_named(model, o);
+  for (const auto& l : lines) std::cout << l << '\n';
+  return 0;
+}
+
 int main(int argc, char** argv) {
   swim::Options o;
   std::string model;
+  bool trim = false;
   try {
     cli::Args args(argc, argv,
                    {"--model", "--thrust", "--duration", "--dt", "--stepper", "--rtol", "--atol",
                     "--current", "--initial", "--csv"},
-                   {"--help"});
+                   {"--help", "--trim"});
     if (args.has("--help")) {
       std::cout << usage;
       return 0;
@@ -53,6 +66,13 @@ int main(int argc, char** argv) {
                                            "' (surge|heave|surge-yaw|planar|vertical|six-dof|"
                                            "six-dof-quat)"};
     o.thrust = cli::parse_list<4>("--thrust", args.get("--thrust"));
+    trim = args.has("--trim");
+    if (trim) {
+      for (const char* f : {"--duration", "--dt", "--stepper", "--rtol", "--atol", "--initial", "--csv"})
+        if (args.has(f)) throw cli::UsageError{f, "does not apply with --trim"};
+      if (args.has("--current")) o.current = cli::parse_list<3>("--current", args.get("--current"));
+      return run_trim(model, o);
+    }
     o.duration = cli::parse_positive("--duration", args.get("--duration"));
     if (args.has("--dt")) o.dt = cli::parse_positive("--dt", args.get("--dt"));
     if (o.dt > o.duration) throw cli::UsageError{"--dt", "must not exceed --duration"};

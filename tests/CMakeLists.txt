@@ -106,6 +106,12 @@ if(TARGET maneuver)
   lumbricus_cli_test("maneuver bad stepper" 2 CMD ${m} --model surge --thrust 1,1,0,0 --duration 1 --stepper rk9
                      OUT "--stepper")
   lumbricus_cli_test("maneuver missing thrust" 2 CMD ${m} --model surge --duration 1 OUT "--thrust")
+  lumbricus_cli_test("maneuver trim circle" 0 CMD ${m} --trim --model surge-yaw --thrust 10,-5,0,0
+                     OUT "diameter = 1\\.734[0-9]* m.*stable: yes")
+  lumbricus_cli_test("maneuver trim at rest" 0 CMD ${m} --trim --model planar --thrust 0,0,0,0
+                     OUT "steady state")
+  lumbricus_cli_test("maneuver trim with duration" 2 CMD ${m} --trim --model surge --thrust 1,1,0,0 --duration 5
+                     OUT "--duration")
   lumbricus_cli_test("maneuver short current" 2 CMD ${m} --model surge --thrust 1,1,0,0 --duration 1 --current 1,2
                      OUT "--current")
 endif()

@@ -2,6 +2,7 @@
 /// @file
 /// @brief lumbricus: dynamics of an earthworm-inspired multi-mode underwater robot.
 /// The umbrella header: every module except optional adapters.
+#include <lumbricus/analysis.hpp>
 #include <lumbricus/core/error.hpp>
 #include <lumbricus/core/rotation.hpp>
 #include <lumbricus/core/types.hpp>
