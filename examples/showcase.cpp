@@ -7,6 +7,7 @@
 // fang2021 gait constants, the crawl -> expand -> swim transition (Fig. 10).
 #include <iostream>
 
+#include <lumbricus/analysis.hpp>
 #include <lumbricus/gait.hpp>
 #include <lumbricus/multimode.hpp>
 
@@ -45,6 +46,61 @@ std::vector<table::Row> transition_rows() {
                                  std::to_string(f.expanded_time) + " s; paper: steady 0.374"},
   };
 }
+std::vector<table::Row> identification_rows() {
+  using namespace lumbricus;
+  using namespace lumbricus::analysis;
+  using D = presets::Fang2021Data;
+  const SixDof<> prior(presets::fang2021());
+  const std::vector<SteadyTrial> trials{
+      forward_trial(D::forward_force, D::forward_speed),
+      sinking_trial(D::sinking_force, D::sinking_speed),
+      circle_trial(D::circle_F_L, D::circle_F_R, D::circle_speed, D::circle_diameter, false)};
+  const auto r = identify_damping(prior, trials, {"X_uu", "Z_w|w|", "N_r|r|"});
+  const auto pre = presets::fang2021_damping();
+  return {
+      {"X_uu identified from Fig. 12c (least squares)", pre.X_uu, r.value("X_uu"), "N s^2/m^2",
+       "paper value: 0.6 / 0.374^2"},
+      {"Z_w|w| identified from Fig. 12d", pre.Z_w_absw, r.value("Z_w|w|"), "N s^2/m^2",
+       "paper value: 2 / 0.234^2"},
+      {"N_r|r| identified from Fig. 12a/b", pre.N_r_absr, r.value("N_r|r|"), "N m s^2",
+       "from 1.079 m/s on 1.733 m"},
+  };
+}
+
+// Fig. 13 has no printed numbers, only statements: check each one over a grid.
+void fig13_statements() {
+  using namespace lumbricus;
+  using namespace lumbricus::analysis;
+  const auto robot = presets::fang2021();
+  const Surge<> surge(robot);
+  const Heave<> heave(robot);
+  const auto forces = linspace(0.2, 20.0, 25);
+  const auto a = coupled_force_speeds(surge, heave, forces);
+  bool faster = true;
+  double ratio = 0;
+  for (const auto& p : a) {
+    faster = faster && p.horizontal_speed > p.vertical_speed;
+    ratio = p.horizontal_speed / p.vertical_speed;
+  }
+  const SurgeYaw<> sy(robot);
+  const auto grid = linspace(-10, 10, 21);
+  const auto map = turning_map(sy, grid, grid);
+  bool zero_on_antidiagonal = true, infinite_on_diagonal = true;
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const auto& anti = map.at(i, grid.size() - 1 - i);
+    zero_on_antidiagonal = zero_on_antidiagonal && anti.turning.speed == 0.0;
+    const auto& diag = map.at(i, i);
+    if (grid[i] != 0.0)
+      infinite_on_diagonal = infinite_on_diagonal && std::isinf(diag.turning.diameter);
+  }
+  std::printf("\nFig. 13 (the paper states these; lumbricus checks them on a grid):\n");
+  std::printf("  (a) horizontal faster than vertical at every coupled force 0.2..20 N: %s "
+              "(ratio %.3f = sqrt(Z_w|w| / X_uu))\n", faster ? "yes" : "NO", ratio);
+  std::printf("  (b) tangential speed 0 wherever F_L = -F_R (spinning on the spot): %s\n",
+              zero_on_antidiagonal ? "yes" : "NO");
+  std::printf("  (c) diameter infinite wherever F_L = F_R != 0 (straight line): %s\n",
+              infinite_on_diagonal ? "yes" : "NO");
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -65,7 +121,10 @@ int main(int argc, char** argv) {
   rows.insert(rows.end(), crawl.begin(), crawl.end());
   const auto trans = transition_rows();
   rows.insert(rows.end(), trans.begin(), trans.end());
+  const auto ident = identification_rows();
+  rows.insert(rows.end(), ident.begin(), ident.end());
   table::print(rows);
+  fig13_statements();
   std::cout
       << "\nNotes: the preset's damping was identified from the paper's ODE45 steady states, so\n"
          "the SurgeYaw / Surge / Heave rows agree by construction (the circle to 0.06 %: its\n"

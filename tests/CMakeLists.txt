@@ -115,6 +115,10 @@ if(TARGET maneuver)
   lumbricus_cli_test("maneuver short current" 2 CMD ${m} --model surge --thrust 1,1,0,0 --duration 1 --current 1,2
                      OUT "--current")
 endif()
+if(TARGET showcase)
+  lumbricus_cli_test("showcase reproduces the paper" 0 CMD $<TARGET_FILE:showcase>
+                     OUT "SurgeYaw \\(Eq\\. 4\\) +1\\.733 +1\\.734.*straight line\\): yes")
+endif()
 if(TARGET crawl)
   set(c $<TARGET_FILE:crawl>)
   lumbricus_cli_test("crawl paper gait" 0 CMD ${c} --segments 6 --modules 1 --anchoring 1 --relaxing 1
