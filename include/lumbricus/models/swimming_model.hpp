@@ -328,13 +328,18 @@ private:
     return d;
   }
 
+  // Euler angles [phi theta psi] of a state (the held ones 0).
   static Vector3<Scalar> pose_angles(const state_type& x) {
-    Vector3<Scalar> a = Vector3<Scalar>::Zero();
-    for (int i = 0; i < pose_size; ++i) {
-      const int k = pose_index[static_cast<std::size_t>(i)];
-      if (k >= 3) a(k - 3) = x(i);
+    if constexpr (is_quaternion) {
+      return euler_from_quaternion<Scalar>(x.template segment<4>(3));
+    } else {
+      Vector3<Scalar> a = Vector3<Scalar>::Zero();
+      for (int i = 0; i < pose_size; ++i) {
+        const int k = pose_index[static_cast<std::size_t>(i)];
+        if (k >= 3) a(k - 3) = x(i);
+      }
+      return a;
     }
-    return a;
   }
 
   // Rotation from the angles that can move in this model only (saves the trigonometry of

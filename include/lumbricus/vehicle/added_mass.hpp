@@ -64,7 +64,13 @@ SpheroidCoefficients<Scalar> lamb_coefficients(const Scalar& a, const Scalar& b)
     D1 = Scalar(6) * s;
   } else {
     const Scalar e3 = e2 * e;
-    const Scalar at = atanh(e);
+    Scalar at;
+    if constexpr (std::is_arithmetic_v<Scalar>) {
+      at = atanh(e);
+    } else {  // autodiff scalars have log but no atanh
+      using std::log;
+      at = Scalar(0.5) * log((one + e) / (one - e));
+    }
     c.alpha0 = two * one_minus_e2 / e3 * (at - e);
     c.beta0 = one / e2 - one_minus_e2 / e3 * at;
     D1 = (c.beta0 - c.alpha0) / e2;
