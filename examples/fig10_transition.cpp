@@ -15,65 +15,38 @@
 #include <lumbricus/multimode.hpp>
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <string>
 
-namespace {
-
-std::string quoted(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-// Runs examples/scripts/plot_fig10.sh; a missing gnuplot or script is reported, not fatal.
-void plot(const std::string& csv, const std::string& png) {
-  const std::filesystem::path script =
-      std::filesystem::path(__FILE__).parent_path() / "scripts" / "plot_fig10.sh";
-  if (!std::filesystem::exists(script)) {
-    std::cout << "png: skipped (" << script.string() << " not found)\n";
-    return;
-  }
-  std::cout.flush();
-  std::fflush(stdout);
-  const std::string command =
-      "sh " + quoted(script.string()) + " " + quoted(csv) + " " + quoted(png);
-  if (std::system(command.c_str()) != 0) std::cout << "png: not written (see the message above)\n";
-}
-
-}  // namespace
+#include "support/cli.hpp"
+#include "support/plot.hpp"
 
 int main(int argc, char** argv) {
   namespace fig10 = lumbricus::fang2021_transition;
   std::string csv_path, png_path;
   double swim = fig10::swim_duration;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
+  try {
+    const cli::Args args(argc, argv, {"--swim", "--csv", "--png"}, {"--help", "-h"});
+    if (args.has("--help") || args.has("-h")) {
       std::cout << "usage: fig10_transition [--swim SECONDS] [--csv FILE] [--png FILE]\n";
       return 0;
     }
-    if ((arg == "--csv" || arg == "--png" || arg == "--swim") && i + 1 < argc) {
-      const std::string value = argv[++i];
-      if (arg == "--csv") csv_path = value;
-      if (arg == "--png") png_path = value;
-      if (arg == "--swim") {
-        char* end = nullptr;
-        swim = std::strtod(value.c_str(), &end);
-        if (end == value.c_str() || *end != '\0' || !(swim >= 0.0) || swim > 1e6) {
-          std::cerr << "fig10_transition: --swim: must be a number of seconds in [0, 1e6] (got '"
-                    << value << "')\n";
-          return 2;
-        }
+    if (args.has("--csv")) csv_path = args.get("--csv");
+    if (args.has("--png")) png_path = args.get("--png");
+    if (args.has("--swim")) {
+      const std::string& value = args.get("--swim");
+      const cli::UsageError out_of_range{
+          "--swim", "must be a number of seconds in [0, 1e6] (got '" + value + "')"};
+      try {
+        swim = cli::parse_number("--swim", value);
+      } catch (const cli::UsageError&) {
+        throw out_of_range;
       }
-      continue;
+      if (!(swim >= 0.0) || swim > 1e6) throw out_of_range;
     }
-    std::cerr << "fig10_transition: " << arg
-              << (arg == "--csv" || arg == "--png" || arg == "--swim" ? ": missing value\n"
-                                                                      : ": unknown flag\n");
-    return 2;
+  } catch (const cli::UsageError& e) {
+    return cli::report("fig10_transition", e);
   }
 
   using Model = lumbricus::SurgeYaw<double>;
@@ -133,7 +106,9 @@ int main(int argc, char** argv) {
     }
     if (!temporary) std::cout << "csv: " << csv_path << '\n';
   }
-  if (!png_path.empty()) plot(csv_path, png_path);
+  if (!png_path.empty() &&
+      plot::run_script("plot_fig10.sh", {csv_path, png_path}) == plot::Outcome::failed)
+    std::cout << "png: not written (see the message above)\n";
   if (temporary) std::filesystem::remove(csv_path);
   return 0;
 }

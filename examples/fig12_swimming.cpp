@@ -7,11 +7,12 @@
 // side-slip; the slender body's Munk moment (lambda11 - lambda22) u v then turns it further
 // into the turn, the sway drag Y_v|v| v|v| slows it, and the circle comes out about 3x tighter
 // and 2.5x slower with the same propeller forces. That is the physics Eq. 4 leaves out.
-#include <cstdlib>
 #include <iostream>
+#include <string>
 
 #include "support/cli.hpp"
 #include "support/paper_swimming.hpp"
+#include "support/plot.hpp"
 
 int main(int argc, char** argv) {
   std::string prefix;
@@ -34,10 +35,11 @@ int main(int argc, char** argv) {
                "from them). Planar/SixDof keep sway: the Munk moment and the sway drag give a\n"
                "tighter, slower circle with the same forces (physics, not a bug).\n";
   if (png) {
-    const std::string cmd = std::string("sh '") + LUMBRICUS_EXAMPLES_DIR +
-                            "/scripts/plot_fig12.sh' '" + prefix + "'";
-    if (std::system(cmd.c_str()) == 0) std::cout << "PNGs written with prefix " << prefix << '\n';
-    else std::cout << "no PNG written (see the message above); the CSVs are there\n";
+    const plot::Outcome plotted = plot::run_script("plot_fig12.sh", {prefix});
+    if (plotted == plot::Outcome::done)
+      std::cout << "PNGs written with prefix " << prefix << '\n';
+    else if (plotted == plot::Outcome::failed)
+      std::cout << "no PNG written (see the message above); the CSVs are there\n";
   }
   return 0;
 }

@@ -10,53 +10,26 @@
 #include <lumbricus/gait.hpp>
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
 
-namespace {
-
-std::string quoted(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-// Runs examples/scripts/plot_gait.sh; a missing gnuplot or script is reported, not fatal.
-void plot(const std::string& kind, const std::string& csv, const std::string& png) {
-  const std::filesystem::path script =
-      std::filesystem::path(__FILE__).parent_path() / "scripts" / "plot_gait.sh";
-  if (!std::filesystem::exists(script)) {
-    std::cout << "png: skipped (" << script.string() << " not found)\n";
-    return;
-  }
-  std::fflush(stdout);
-  std::cout.flush();
-  const std::string command =
-      "sh " + quoted(script.string()) + " " + kind + " " + quoted(csv) + " " + quoted(png);
-  if (std::system(command.c_str()) != 0)
-    std::cout << "png: not written (see the message above)\n";
-}
-
-}  // namespace
+#include "support/cli.hpp"
+#include "support/plot.hpp"
 
 int main(int argc, char** argv) {
   std::string csv_path, png_path;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
+  try {
+    const cli::Args args(argc, argv, {"--csv", "--png"}, {"--help", "-h"});
+    if (args.has("--help") || args.has("-h")) {
       std::cout << "usage: fig6_pipe_crawl [--csv FILE] [--png FILE]\n";
       return 0;
     }
-    if ((arg == "--csv" || arg == "--png") && i + 1 < argc) {
-      (arg == "--csv" ? csv_path : png_path) = argv[++i];
-      continue;
-    }
-    std::cerr << "fig6_pipe_crawl: " << arg
-              << (arg == "--csv" || arg == "--png" ? ": missing value\n" : ": unknown flag\n");
-    return 2;
+    if (args.has("--csv")) csv_path = args.get("--csv");
+    if (args.has("--png")) png_path = args.get("--png");
+  } catch (const cli::UsageError& e) {
+    return cli::report("fig6_pipe_crawl", e);
   }
 
   namespace paper = lumbricus::fang2021_gait;
@@ -105,7 +78,9 @@ int main(int argc, char** argv) {
     csv.close();
     if (!temporary) std::cout << "csv: " << csv_path << '\n';
   }
-  if (!png_path.empty()) plot("fig6", csv_path, png_path);
+  if (!png_path.empty() &&
+      plot::run_script("plot_gait.sh", {"fig6", csv_path, png_path}) == plot::Outcome::failed)
+    std::cout << "png: not written (see the message above)\n";
   if (temporary) std::filesystem::remove(csv_path);
   return 0;
 }

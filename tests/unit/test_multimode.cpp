@@ -7,93 +7,15 @@
 
 #include <doctest/doctest.h>
 
-#include <atomic>
 #include <cmath>
 #include <cstdlib>
-#include <new>
 #include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
 
 // Counts heap allocations, to show that sampling does not allocate (the main comes linked in).
-// Every replaceable form goes through malloc/free so that new and delete always match.
-namespace {
-std::atomic<long long> allocations{0};
-void* counted(std::size_t size) {
-  ++allocations;
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* counted(std::size_t size, std::align_val_t alignment) {
-  ++allocations;
-  const auto a = static_cast<std::size_t>(alignment);
-  return std::aligned_alloc(a, ((size == 0 ? 1 : size) + a - 1) / a * a);
-}
-void* checked(void* p) {
-  if (p == nullptr) throw std::bad_alloc();
-  return p;
-}
-}  // namespace
-void* operator new(std::size_t n) {
-  return checked(counted(n));
-}
-void* operator new[](std::size_t n) {
-  return checked(counted(n));
-}
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  return counted(n);
-}
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
-  return counted(n);
-}
-void* operator new(std::size_t n, std::align_val_t a) {
-  return checked(counted(n, a));
-}
-void* operator new[](std::size_t n, std::align_val_t a) {
-  return checked(counted(n, a));
-}
-void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return counted(n, a);
-}
-void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return counted(n, a);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
+#include "../support/allocation_counter.hpp"
 
 using namespace lumbricus;
 
@@ -497,17 +419,17 @@ TEST_CASE("transition: zero swim duration ends at the expansion") {
 
 TEST_CASE("transition: sampling does not allocate (only the reserved trajectory)") {
   const auto mission = small_transition<SurgeYaw<>>(paper_crawl());
-  const long long before = allocations.load();
+  const std::size_t before = lumbricus_test::allocations();
   double sum = 0;
   for (int i = 0; i < 1000; ++i) sum += mission.crawl_sample(i * 1e-3).position(0);
   const auto x0 = mission.initial_swim_state();
   for (int i = 0; i < 1000; ++i) sum += mission.swim_sample(x0, 1.0).u;
   sum += crawl_velocity(mission.crawl(), 0.3);
-  CHECK(allocations.load() == before);
+  CHECK(lumbricus_test::allocations() == before);
   CHECK(sum > 0);
-  const long long before_run = allocations.load();
+  const std::size_t before_run = lumbricus_test::allocations();
   const auto tr = mission.run(fang2021_transition::forward_forces());
-  CHECK(allocations.load() - before_run == 1);  // the reserve
+  CHECK(lumbricus_test::allocations() - before_run == 1);  // the reserve
   CHECK(tr.samples.size() <= mission.sample_capacity());
 }
 

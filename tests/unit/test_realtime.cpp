@@ -2,74 +2,22 @@
 // statistics; and the proof that the hot path never allocates (global operator new counted).
 #include <doctest/doctest.h>
 
-#include <atomic>
 #include <chrono>
 #include <cstdlib>
-#include <new>
 #include <vector>
 
 #include <lumbricus/integration/realtime.hpp>
 #include <lumbricus/lumbricus.hpp>
 
-// ---- Counting replacement of the global allocation functions (program-wide). ------------------
-// Every form forwards to malloc/free, which AddressSanitizer intercepts (LUMBRICUS_SANITIZED
-// builds), so the counting stays valid under ASan.
-namespace {
-std::atomic<std::size_t> g_allocations{0};
-
-void* counted_alloc(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(n ? n : 1);
-}
-void* counted_alloc_aligned(std::size_t n, std::align_val_t al) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const auto a = static_cast<std::size_t>(al);
-  const std::size_t size = ((n ? n : 1) + a - 1) / a * a;  // aligned_alloc needs a multiple
-  return std::aligned_alloc(a, size);
-}
-void* or_throw(void* p) {
-  if (!p) throw std::bad_alloc();
-  return p;
-}
-}  // namespace
-
-void* operator new(std::size_t n) { return or_throw(counted_alloc(n)); }
-void* operator new[](std::size_t n) { return or_throw(counted_alloc(n)); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return counted_alloc(n); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return counted_alloc(n); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  return or_throw(counted_alloc_aligned(n, a));
-}
-void* operator new[](std::size_t n, std::align_val_t a) {
-  return or_throw(counted_alloc_aligned(n, a));
-}
-void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return counted_alloc_aligned(n, a);
-}
-void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return counted_alloc_aligned(n, a);
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
+// Counts every global operator new (program-wide, valid under ASan too).
+#include "../support/allocation_counter.hpp"
 
 #include "../../benchmarks/baseline.hpp"
 
 using namespace lumbricus;
 
 namespace {
-std::size_t allocations() { return g_allocations.load(std::memory_order_relaxed); }
+using lumbricus_test::allocations;
 
 // A state with every velocity and angle of the model non-zero (small pitch).
 template <class Model>
