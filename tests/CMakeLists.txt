@@ -60,7 +60,7 @@ if(LUMBRICUS_PACKAGE_TESTS)
             -DWORK=${pkg}/broken -DMODE=broken
             -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
   set_tests_properties("package: consumer with a missing dependency fails in CMake" PROPERTIES
-    PASS_REGULAR_EXPRESSION "could not be found because dependency Eigen3 could not be found")
+    PASS_REGULAR_EXPRESSION "Could not find a package configuration file provided by \"Eigen3\".*lumbricusConfig.cmake")
   set_tests_properties("package: find_package consumer of the install tree"
     "package: consumer with a missing dependency fails in CMake" PROPERTIES RESOURCE_LOCK install_tree)
 endif()

@@ -19,7 +19,8 @@ else()
   run(${CMAKE_COMMAND} --install ${BUILD} --prefix ${WORK}/prefix)
   set(extra)
   if(MODE STREQUAL "broken")
-    set(extra -DCMAKE_DISABLE_FIND_PACKAGE_Eigen3=ON)
+    # Hide Debian's Eigen3 package: the consumer must stop in CMake, naming the dependency.
+    set(extra -DCMAKE_IGNORE_PATH=/usr/share/eigen3/cmake)
   endif()
   run(${CMAKE_COMMAND} -S ${SOURCE}/tests/package/consumer -B ${WORK}/build
       -DCMAKE_PREFIX_PATH=${WORK}/prefix -DCMAKE_BUILD_TYPE=Release ${extra})
