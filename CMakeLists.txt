@@ -13,6 +13,7 @@ option(LUMBRICUS_BUILD_TESTS "Build the lumbricus test suite" ${LUMBRICUS_IS_TOP
 option(LUMBRICUS_BUILD_EXAMPLES "Build the lumbricus examples" ${LUMBRICUS_IS_TOP_LEVEL})
 option(LUMBRICUS_BUILD_BENCHMARKS "Build the lumbricus benchmarks" ${LUMBRICUS_IS_TOP_LEVEL})
 option(LUMBRICUS_INSTALL "Generate the lumbricus install rules" ${LUMBRICUS_IS_TOP_LEVEL})
+option(LUMBRICUS_PCH "Precompile the umbrella header for the tests and examples" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)

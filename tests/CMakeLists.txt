@@ -10,7 +10,9 @@ add_library(lumbricus_test_options INTERFACE)
 target_link_libraries(lumbricus_test_options INTERFACE lumbricus::lumbricus lumbricus_warnings
                       doctest::doctest Threads::Threads)
 if(LUMBRICUS_SANITIZE)
-  target_compile_options(lumbricus_test_options INTERFACE -fsanitize=address,undefined
+  # -O1 -g1: sanitizer builds of this template-heavy code are slow to compile; -O1 keeps the
+  # run fast and the reports readable.
+  target_compile_options(lumbricus_test_options INTERFACE -O1 -g1 -fsanitize=address,undefined
                          -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(lumbricus_test_options INTERFACE -fsanitize=address,undefined)
   target_compile_definitions(lumbricus_test_options INTERFACE LUMBRICUS_SANITIZED=1)
@@ -19,12 +21,23 @@ endif()
 add_library(lumbricus_test_main OBJECT test_main.cpp)
 target_link_libraries(lumbricus_test_main PUBLIC lumbricus_test_options)
 
+# One precompiled umbrella header (Eigen + Boost.Odeint + lumbricus) shared by every test
+# executable: parsing it is most of a small test's compile time on a 2-core machine.
+if(LUMBRICUS_PCH)
+  add_library(lumbricus_test_pch OBJECT ${PROJECT_SOURCE_DIR}/cmake/pch.cpp)
+  target_link_libraries(lumbricus_test_pch PRIVATE lumbricus_test_options)
+  target_precompile_headers(lumbricus_test_pch PRIVATE <lumbricus/lumbricus.hpp>)
+endif()
+
 file(GLOB_RECURSE lumbricus_test_sources CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
 foreach(src IN LISTS lumbricus_test_sources)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE lumbricus_test_main lumbricus_test_options)
+  if(LUMBRICUS_PCH)
+    target_precompile_headers(${name} REUSE_FROM lumbricus_test_pch)
+  endif()
   doctest_discover_tests(${name} TEST_PREFIX "${name}: "
                          PROPERTIES ENVIRONMENT "LUMBRICUS_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}")
 endforeach()

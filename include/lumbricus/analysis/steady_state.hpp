@@ -312,9 +312,11 @@ bool solve_small(const Mat& A, const Vec& b, Vec& x) {
     x(0) = b(0) / A(0, 0);
     return std::isfinite(x(0));
   } else {
-    const Eigen::FullPivLU<Mat> lu(A);
+    // Dynamic-size factorisation: one instantiation serves every model size (the fixed-size
+    // ones cost minutes of compile time across the seven models; trim is not a hot path).
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu{Eigen::MatrixXd(A)};
     if (!lu.isInvertible()) return false;
-    x = lu.solve(b);
+    x = lu.solve(Eigen::VectorXd(b));
     return x.allFinite();
   }
 }
@@ -429,7 +431,7 @@ Stability classify(const Mat& J, CVec& eig, double margin_rel) {
   if constexpr (Mat::RowsAtCompileTime == 1) {
     eig(0) = std::complex<double>(J(0, 0), 0.0);
   } else {
-    const Eigen::EigenSolver<Mat> es(J, false);
+    const Eigen::EigenSolver<Eigen::MatrixXd> es(Eigen::MatrixXd(J), false);  // see solve_small
     eig = es.eigenvalues();
   }
   const double rho = eig.cwiseAbs().maxCoeff();
