@@ -51,6 +51,10 @@ inline std::size_t allocations() {
 }  // namespace lumbricus_test
 
 // ---- The replacement allocation functions (non-inline: once per program). ---------------------
+// GCC sees the replaced operator new (malloc) and delete (free) inlined into one function and
+// reports -Wmismatched-new-delete; the pair is matched by construction here.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t n) {
   return lumbricus_test::detail::or_throw(lumbricus_test::detail::counted(n));
 }
@@ -111,5 +115,6 @@ void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept 
 void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept {
   std::free(p);
 }
+#pragma GCC diagnostic pop
 
 #endif  // LUMBRICUS_TESTS_SUPPORT_ALLOCATION_COUNTER_HPP

@@ -29,8 +29,20 @@ using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 3, 1>>;
   template class SwimmingModel<S, Dofs<Dof::v, Dof::w, Dof::p, Dof::q>>;
 LUMBRICUS_INSTANTIATE(double)
 LUMBRICUS_INSTANTIATE(float)
-LUMBRICUS_INSTANTIATE(AD)
 #undef LUMBRICUS_INSTANTIATE
+// The autodiff scalar: the parameter types and the most general models (compile time matters).
+template class RigidBody<AD>;
+template class AddedMass<AD>;
+template struct Damping<AD>;
+template struct Restoring<AD>;
+template struct Current<AD>;
+template class ThrusterArray<AD, 4>;
+template struct FourPropeller<AD>;
+template class Vehicle<AD, 4>;
+template class SwimmingModel<AD, Dofs<Dof::u, Dof::r>>;
+template class SwimmingModel<AD, Dofs<Dof::u, Dof::v, Dof::w, Dof::p, Dof::q, Dof::r>>;
+template class SwimmingModel<AD, Dofs<Dof::u, Dof::v, Dof::w, Dof::p, Dof::q, Dof::r>,
+                             QuaternionAttitude>;
 template class SwimmingModel<double, Dofs<Dof::u, Dof::r>, EulerAttitude, 6>;
 }  // namespace lumbricus
 
