@@ -222,14 +222,15 @@ TEST_CASE("damping rows with held velocities equal the full damping vector") {
   std::uniform_real_distribution<double> c(0.1, 3.0);
   for (const auto& e : Damping<double>::table()) d.*(e.member) = c(g);
   for (int trial = 0; trial < 50; ++trial) {
+    // (force() itself is checked term by term against Eq. 3 / Eq. 8 in the test above.)
     Vector6<double> nu = random_vector(g, 2.0);
-    const Vector6<double> full = d.force(nu);
-    CHECK(d.force_row<0x3F, 0>(nu) == Approx(full(0)));
-    CHECK(d.force_row<0x3F, 1>(nu) == Approx(full(1)));
-    CHECK(d.force_row<0x3F, 2>(nu) == Approx(full(2)));
-    CHECK(d.force_row<0x3F, 3>(nu) == Approx(full(3)));
-    CHECK(d.force_row<0x3F, 4>(nu) == Approx(full(4)));
-    CHECK(d.force_row<0x3F, 5>(nu) == Approx(full(5)));
+    // Vertical (bits u, w, q): v = p = r = 0; the pruned rows equal the full vector.
+    Vector6<double> nv = nu;
+    nv(1) = nv(3) = nv(5) = 0;
+    const Vector6<double> full = d.force(nv);
+    CHECK(d.force_row<0x15, 0>(nv) == Approx(full(0)));
+    CHECK(d.force_row<0x15, 2>(nv) == Approx(full(2)));
+    CHECK(d.force_row<0x15, 4>(nv) == Approx(full(4)));
     // Surge-yaw (bits u and r): v = w = p = q = 0.
     nu(1) = nu(2) = nu(3) = nu(4) = 0;
     const Vector6<double> sy = d.force(nu);

@@ -49,24 +49,15 @@ struct Damping {
 
   /// @brief The damping vector d(nu_r) = D(nu_r) nu_r [N, N m]; the load is -d(nu_r).
   [[nodiscard]] Vector6<Scalar> force(const Vector6<Scalar>& nu) const {
-    using std::abs;
-    const Scalar u = nu(0), v = nu(1), w = nu(2), p = nu(3), q = nu(4), r = nu(5);
-    const Scalar au = abs(u), av = abs(v), aw = abs(w), ap = abs(p), aq = abs(q), ar = abs(r);
     Vector6<Scalar> d;
-    d(0) = X_u * u + X_uu * u * au + X_vv * v * v + X_rr * r * r + X_vr * v * r;
-    d(1) = Y_v * v + Y_r * r + Y_v_absv * v * av + Y_r_absr * r * ar + Y_v_absr * v * ar;
-    d(2) = Z_w * w + Z_absw * aw + Z_q * q + Z_w_absw * w * aw + Z_ww * w * w +
-           Z_w_absq * w * aq + Z_q_absq * q * aq;
-    d(3) = K_p * p + K_p_absp * p * ap;
-    d(4) = M_w * w + M_absw * aw + M_q * q + M_w_absw * w * aw + M_ww * w * w +
-           M_w_absq * w * aq + M_q_absq * q * aq;
-    d(5) = N_v * v + N_r * r + N_v_absv * v * av + N_r_absr * r * ar + N_v_absr * v * ar;
+    d << force_row<0x3Fu, 0>(nu), force_row<0x3Fu, 1>(nu), force_row<0x3Fu, 2>(nu),
+        force_row<0x3Fu, 3>(nu), force_row<0x3Fu, 4>(nu), force_row<0x3Fu, 5>(nu);
     return d;
   }
 
   /// @brief Row `Row` of d(nu) when the components of nu outside the bit mask `NonZero`
   /// (bit i: nu(i) may be non-zero) are known to be zero: the terms they multiply are dropped
-  /// at compile time. `force_row<0x3F, i>(nu) == force(nu)(i)` for any nu. The models use it
+  /// at compile time. `force()` is `force_row<0x3F, i>` for every row (one source of truth). The models use it
   /// for the rows of their active DOFs (inactive velocities are held at zero).
   template <unsigned NonZero, int Row>
   [[nodiscard]] Scalar force_row(const Vector6<Scalar>& nu) const {
