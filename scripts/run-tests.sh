@@ -7,7 +7,10 @@ build="${1:-$root/build}"
 shift || true
 "$root/scripts/install-deps.sh"
 jobs="$(nproc)"
+# The benchmarks are built and run by scripts/run-benchmarks.sh (they are not tests); set
+# LUMBRICUS_BENCHMARKS=ON to compile them here too.
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE="${LUMBRICUS_BUILD_TYPE:-Release}" \
-  -DLUMBRICUS_BUILD_BENCHMARKS=ON -DLUMBRICUS_BUILD_EXAMPLES=ON -DLUMBRICUS_BUILD_TESTS=ON "$@"
+  -DLUMBRICUS_BUILD_BENCHMARKS="${LUMBRICUS_BENCHMARKS:-OFF}" -DLUMBRICUS_BUILD_EXAMPLES=ON \
+  -DLUMBRICUS_BUILD_TESTS=ON "$@"
 cmake --build "$build" --parallel "$jobs"
 ctest --test-dir "$build" --output-on-failure --parallel "$jobs"
