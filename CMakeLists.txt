@@ -34,6 +34,36 @@ if(LUMBRICUS_IS_TOP_LEVEL)
                          # GCC 12 false positives on copies of odeint steppers holding Eigen states
                          -Wno-maybe-uninitialized -Wno-uninitialized)
   find_package(Threads REQUIRED)
+
+  # What every own executable (tests, examples) compiles with: the library, the warnings and,
+  # with LUMBRICUS_SANITIZE, AddressSanitizer + UBSan.
+  option(LUMBRICUS_SANITIZE "Build the tests and examples with AddressSanitizer and UBSan" OFF)
+  add_library(lumbricus_dev INTERFACE)
+  target_link_libraries(lumbricus_dev INTERFACE lumbricus::lumbricus lumbricus_warnings
+                        Threads::Threads)
+  if(LUMBRICUS_SANITIZE)
+    # -Og -g1: sanitizer builds of this template-heavy code are slow to compile; -Og compiles
+    # ~30 % faster than -O1 (measured on test_models), runs the suite nearly as fast and keeps
+    # the reports readable.
+    target_compile_options(lumbricus_dev INTERFACE -Og -g1 -fsanitize=address,undefined
+                           -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+    target_link_options(lumbricus_dev INTERFACE -fsanitize=address,undefined)
+    target_compile_definitions(lumbricus_dev INTERFACE LUMBRICUS_SANITIZED=1)
+  endif()
+
+  # One precompiled umbrella header (Eigen + Boost.Odeint + lumbricus) for the tests and the
+  # examples alike: parsing it is ~7 s, most of a small translation unit's compile time.
+  # Targets use it with lumbricus_use_pch(target).
+  if(LUMBRICUS_PCH AND (LUMBRICUS_BUILD_TESTS OR LUMBRICUS_BUILD_EXAMPLES))
+    add_library(lumbricus_dev_pch OBJECT cmake/pch.cpp)
+    target_link_libraries(lumbricus_dev_pch PRIVATE lumbricus_dev)
+    target_precompile_headers(lumbricus_dev_pch PRIVATE <lumbricus/lumbricus.hpp>)
+  endif()
+  function(lumbricus_use_pch target)
+    if(TARGET lumbricus_dev_pch)
+      target_precompile_headers(${target} REUSE_FROM lumbricus_dev_pch)
+    endif()
+  endfunction()
 endif()
 
 if(LUMBRICUS_INSTALL)

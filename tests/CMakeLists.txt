@@ -3,41 +3,28 @@
 find_package(doctest REQUIRED)
 include(${doctest_DIR}/doctest.cmake)
 
-option(LUMBRICUS_SANITIZE "Build the tests with AddressSanitizer and UBSan" OFF)
 option(LUMBRICUS_PACKAGE_TESTS "Test the installed and add_subdirectory packages" ON)
 
 add_library(lumbricus_test_options INTERFACE)
-target_link_libraries(lumbricus_test_options INTERFACE lumbricus::lumbricus lumbricus_warnings
-                      doctest::doctest Threads::Threads)
-if(LUMBRICUS_SANITIZE)
-  # -O1 -g1: sanitizer builds of this template-heavy code are slow to compile; -O1 keeps the
-  # run fast and the reports readable.
-  target_compile_options(lumbricus_test_options INTERFACE -O1 -g1 -fsanitize=address,undefined
-                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  target_link_options(lumbricus_test_options INTERFACE -fsanitize=address,undefined)
-  target_compile_definitions(lumbricus_test_options INTERFACE LUMBRICUS_SANITIZED=1)
-endif()
+target_link_libraries(lumbricus_test_options INTERFACE lumbricus_dev doctest::doctest)
 
 add_library(lumbricus_test_main OBJECT test_main.cpp)
 target_link_libraries(lumbricus_test_main PUBLIC lumbricus_test_options)
 
-# One precompiled umbrella header (Eigen + Boost.Odeint + lumbricus) shared by every test
-# executable: parsing it is most of a small test's compile time on a 2-core machine.
-if(LUMBRICUS_PCH)
-  add_library(lumbricus_test_pch OBJECT ${PROJECT_SOURCE_DIR}/cmake/pch.cpp)
-  target_link_libraries(lumbricus_test_pch PRIVATE lumbricus_test_options)
-  target_precompile_headers(lumbricus_test_pch PRIVATE <lumbricus/lumbricus.hpp>)
-endif()
-
+# The sanitizer build checks run-time behaviour; what is checked at compile time (the explicit
+# instantiation of every member in test_instantiation, the compile-fail tests) runs once, in the
+# normal build. test_instantiation alone is ~150 s of compiling under the sanitizers.
+set(lumbricus_compile_time_tests test_instantiation)
 file(GLOB_RECURSE lumbricus_test_sources CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
 foreach(src IN LISTS lumbricus_test_sources)
   get_filename_component(name ${src} NAME_WE)
+  if(LUMBRICUS_SANITIZE AND name IN_LIST lumbricus_compile_time_tests)
+    continue()
+  endif()
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE lumbricus_test_main lumbricus_test_options)
-  if(LUMBRICUS_PCH)
-    target_precompile_headers(${name} REUSE_FROM lumbricus_test_pch)
-  endif()
+  lumbricus_use_pch(${name})
   doctest_discover_tests(${name} TEST_PREFIX "${name}: "
                          PROPERTIES ENVIRONMENT "LUMBRICUS_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}")
 endforeach()
@@ -46,12 +33,16 @@ endforeach()
 # Format of the first line of each file: // expect: <regular expression>
 file(GLOB lumbricus_compile_fail_sources CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/*.cpp)
+if(LUMBRICUS_SANITIZE)
+  set(lumbricus_compile_fail_sources "")
+endif()
 foreach(src IN LISTS lumbricus_compile_fail_sources)
   get_filename_component(name ${src} NAME_WE)
   file(STRINGS ${src} first_line LIMIT_COUNT 1)
   string(REGEX REPLACE "^// expect: " "" expected "${first_line}")
   add_executable(compile_fail_${name} EXCLUDE_FROM_ALL ${src})
-  target_link_libraries(compile_fail_${name} PRIVATE lumbricus::lumbricus)
+  target_link_libraries(compile_fail_${name} PRIVATE lumbricus_dev)
+  lumbricus_use_pch(compile_fail_${name})
   add_test(NAME "compile_fail: ${name}"
            COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target compile_fail_${name})
   set_tests_properties("compile_fail: ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${expected}"
@@ -88,7 +79,8 @@ endif()
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp "${lumbricus_readme_code}")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
 add_executable(readme_example ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp)
-target_link_libraries(readme_example PRIVATE lumbricus_test_options)
+target_link_libraries(readme_example PRIVATE lumbricus_dev)
+lumbricus_use_pch(readme_example)
 add_test(NAME "readme: usage example compiles and runs" COMMAND readme_example)
 
 # Command-line tools, checked from outside: exit codes, one-line errors, CSV headers.

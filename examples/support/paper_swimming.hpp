@@ -19,7 +19,7 @@ inline swim::Summary circle(const std::string& model, const std::string& csv = "
   o.duration = 120.0;
   o.dt = 0.01;
   o.csv = csv;
-  return *swim::run_named<false>(model, o);
+  return *swim::run_named(model, o);
 }
 
 /// The forward run of Fig. 12(c): F_L = F_R = 0.3 N (0.6 N in all), 60 s.
@@ -28,7 +28,7 @@ inline swim::Summary forward(const std::string& csv = "") {
   o.thrust = {D::forward_force / 2, D::forward_force / 2, 0, 0};
   o.duration = 60.0;
   o.csv = csv;
-  return swim::run<lumbricus::Surge<>, false>(o);
+  return *swim::run_named("surge", o);
 }
 
 /// The sinking run of Fig. 12(d): F_F = F_B = 1 N (2 N in all), 60 s.
@@ -37,7 +37,7 @@ inline swim::Summary sinking(const std::string& csv = "") {
   o.thrust = {0, 0, D::sinking_force / 2, D::sinking_force / 2};
   o.duration = 60.0;
   o.csv = csv;
-  return swim::run<lumbricus::Heave<>, false>(o);
+  return *swim::run_named("heave", o);
 }
 
 /// Table rows for Fig. 12.

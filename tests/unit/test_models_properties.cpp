@@ -1,0 +1,156 @@
+// Swimming models: Euler vs quaternion attitude, passivity, the Munk moment, currents, autodiff
+// Jacobians, float (the paper's equations are in test_models.cpp).
+#include <doctest/doctest.h>
+
+#include <lumbricus/lumbricus.hpp>
+#include <unsupported/Eigen/AutoDiff>
+
+#include "../support/models.hpp"
+
+using namespace lumbricus;
+using namespace lumbricus::test;
+using doctest::Approx;
+
+TEST_CASE("Euler and quaternion six-DOF agree on a fully three-dimensional run") {
+  SixDof<> e(kVehicle);
+  SixDof<double, QuaternionAttitude> q(kVehicle);
+  auto ctrl = [](double t) {
+    return Vector4<double>(4 + std::sin(t), 1.0, 1.5 * std::cos(0.7 * t), -0.5 + 0.3 * std::sin(2 * t));
+  };
+  Vector6<double> eta, nu;
+  eta << 0, 0, 0, 0.2, -0.3, 0.5;
+  nu << 0.3, -0.1, 0.05, 0.4, 0.2, -0.3;
+  const auto xe = run_rk4(e, ctrl, SixDof<>::make_state(eta, nu), 20.0, 1e-3);
+  const auto xq = run_rk4(q, ctrl, decltype(q)::make_state(eta, nu), 20.0, 1e-3);
+  const Vector6<double> pe = SixDof<>::pose(xe), pq = decltype(q)::pose(xq);
+  CHECK((pe.head<3>() - pq.head<3>()).cwiseAbs().maxCoeff() < 1e-8);
+  // Angles compared through the attitude (the quaternion's Euler angles are wrapped to +-pi).
+  CHECK((SixDof<>::rotation(xe) - decltype(q)::rotation(xq)).cwiseAbs().maxCoeff() < 1e-8);
+  CHECK((SixDof<>::velocity(xe) - decltype(q)::velocity(xq)).cwiseAbs().maxCoeff() < 1e-8);
+  CHECK(std::abs(pe(3)) + std::abs(pe(4)) > 0.05);  // it really is three-dimensional
+  CHECK(xq.segment<4>(3).norm() == Approx(1.0).epsilon(1e-12));
+}
+
+TEST_CASE_TEMPLATE("with thrust off and no current, kinetic energy never increases", Model,
+                   Surge<>, Heave<>, SurgeYaw<>, Planar<>, Vertical<>, SixDof<>,
+                   SixDof<double, QuaternionAttitude>) {
+  Model m(kVehicle);
+  Vector6<double> eta, nu;
+  eta << 0, 0, 0, 0.1, 0.2, 0.3;
+  nu << 1.0, -0.6, 0.4, 0.8, -0.5, 0.7;
+  Trajectory<Model> tr;
+  auto sys = make_system(m, Vector4<double>::Zero());
+  simulate(sys, steppers::rk4<Model>{}, Model::make_state(eta, nu), 0.0, 20.0, 5e-3, std::ref(tr));
+  double prev = kinetic_energy(m, tr.states.front());
+  CHECK(prev > 0);
+  for (const auto& x : tr.states) {
+    const double T = kinetic_energy(m, x);
+    REQUIRE(T <= prev * (1 + 1e-12) + 1e-15);
+    prev = T;
+  }
+  CHECK(prev < 0.5 * kinetic_energy(m, tr.states.front()));
+}
+
+TEST_CASE("Munk moment destabilises straight swimming in the coupled Planar model") {
+  // Without yaw damping a small sideslip grows into a turn (the slender body is directionally
+  // unstable); this is what separates Planar from the paper's sway-suppressed Eq. 4.
+  Damping<double> d = kVehicle.damping();
+  d.N_r_absr = 0.0;
+  Planar<> m(kVehicle.with_damping(d));
+  Vector6<double> nu = Vector6<double>::Zero();
+  nu << 0.5, 0.01, 0, 0, 0, 0;
+  const auto x = run_rk4(m, Vector4<double>(0.3, 0.3, 0, 0), Planar<>::make_state(Vector6<double>::Zero(), nu), 5.0, 1e-3);
+  CHECK(x(5) < -0.01);   // nose swings to port, away from the starboard drift ...
+  CHECK(std::abs(x(2)) > 0.01);
+}
+
+TEST_CASE("a body in a current drifts with it") {
+  const Current<double> c{Vector3<double>(0.2, -0.15, 0.05)};
+  {
+    // From rest, quadratic drag drags the body up to the water's speed: the relative velocity
+    // u_r = u - c obeys (m + lambda11) u_r' = -X_uu u_r |u_r|, u_r(0) = -c, so
+    // u_r(t) = -c / (1 + c X_uu t / (m + lambda11)).
+    const double c = 0.2, Xuu = kVehicle.damping().X_uu, l11 = kVehicle.added_mass().lambda(1, 1);
+    Surge<> m(kVehicle, Current<double>{Vector3<double>(c, 0, 0)});
+    for (double T : {1.0, 10.0, 400.0}) {
+      const auto x = run_rk4(m, Vector4<double>::Zero(), Surge<>::make_state(), T, 1e-2);
+      CHECK(x(1) - c == Approx(-c / (1 + c * Xuu * T / (kM + l11))).epsilon(1e-9));
+    }
+    const double cz = -0.1, Zww = kVehicle.damping().Z_w_absw, l33 = kVehicle.added_mass().lambda(3, 3);
+    Heave<> h(kVehicle, Current<double>{Vector3<double>(0, 0, cz)});
+    const auto z = run_rk4(h, Vector4<double>::Zero(), Heave<>::make_state(), 50.0, 1e-2);
+    CHECK(z(1) - cz == Approx(-cz / (1 - cz * Zww * 50.0 / (kM + l33))).epsilon(1e-9));
+  }
+  {
+    // Moving with the water (nu_r = 0), a six-DOF body keeps drifting exactly at v_c, even while
+    // it turns (nu_c changes in the body frame: the -omega x R^T v_c term).
+    SixDof<> m(kVehicle, c);
+    Vector6<double> eta = Vector6<double>::Zero();
+    eta(5) = 0.7;
+    const Matrix3<double> R = rotation_zyx(0.0, 0.0, 0.7);
+    Vector6<double> nu = Vector6<double>::Zero();
+    nu.head<3>() = R.transpose() * c.velocity;
+    const auto x = run_rk4(m, Vector4<double>::Zero(), SixDof<>::make_state(eta, nu), 10.0, 1e-2);
+    CHECK((x.head<3>() - 10.0 * c.velocity).norm() < 1e-10);
+    CHECK((SixDof<>::velocity(x) - nu).norm() < 1e-10);
+  }
+  {
+    // A reduced model in a current keeps the current's other components in nu_r: a SurgeYaw body
+    // in a cross current feels sway drag but cannot move sideways.
+    SurgeYaw<> m(kVehicle, Current<double>{Vector3<double>(0, 0.3, 0)});
+    const auto x = run_rk4(m, Vector4<double>::Zero(), SurgeYaw<>::make_state(), 5.0, 1e-2);
+    CHECK(std::abs(x(1)) < 1e-12);  // heading 0, sway held: no lateral motion
+  }
+}
+
+TEST_CASE("the autodiff Jacobian of the derivative matches finite differences") {
+  using Model = SixDof<double>;
+  constexpr int N = Model::state_size + 4;
+  using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
+  using ModelAD = SixDof<AD>;
+  ModelAD mad(kVehicle.cast<AD>(), Current<AD>{Vector3<AD>(AD(0.1), AD(-0.05), AD(0.02))});
+  Model m(kVehicle, Current<double>{Vector3<double>(0.1, -0.05, 0.02)});
+  Eigen::Matrix<double, N, 1> z;
+  z << 0.1, 0.2, 0.3, 0.2, -0.3, 0.5, 0.3, -0.1, 0.05, 0.4, 0.2, -0.3, 3.0, -1.0, 0.5, 0.7;
+  ModelAD::state_type xa;
+  ModelAD::force_type fa;
+  for (int i = 0; i < N; ++i) {
+    AD s(z(i), N, i);
+    if (i < Model::state_size) xa(i) = s; else fa(i - Model::state_size) = s;
+  }
+  ModelAD::state_type dxa;
+  mad.derivative(xa, fa, dxa);
+  auto f = [&](const Eigen::Matrix<double, N, 1>& zz) {
+    Model::state_type x = zz.head<Model::state_size>(), dx;
+    m.derivative(x, Vector4<double>(zz.tail<4>()), dx);
+    return dx;
+  };
+  const Model::state_type f0 = f(z);
+  for (int i = 0; i < Model::state_size; ++i) CHECK(dxa(i).value() == Approx(f0(i)).epsilon(1e-14));
+  double max_err = 0;
+  for (int j = 0; j < N; ++j) {
+    const double h = 1e-6;
+    Eigen::Matrix<double, N, 1> zp = z, zm = z;
+    zp(j) += h;
+    zm(j) -= h;
+    const Model::state_type col = (f(zp) - f(zm)) / (2 * h);
+    for (int i = 0; i < Model::state_size; ++i)
+      max_err = std::max(max_err, std::abs(col(i) - dxa(i).derivatives()(j)) / (1 + std::abs(col(i))));
+  }
+  CHECK(max_err < 1e-7);
+}
+
+TEST_CASE_TEMPLATE("models work in float and agree with double", Model, SurgeYaw<float>,
+                   SixDof<float>) {
+  using ModelD = SwimmingModel<double, typename Model::dofs>;
+  Model m(presets::fang2021<float>());
+  ModelD md(kVehicle);
+  auto sys = make_system(m, Vector4<float>(10.f, -5.f, 0.5f, 0.f));
+  auto sysd = make_system(md, Vector4<double>(10, -5, 0.5, 0));
+  const auto res = simulate(sys, steppers::rk4<Model>{}, Model::make_state(), 0.0f, 20.0f, 0.01f, NullObserver{});
+  const auto resd = simulate(sysd, steppers::rk4<ModelD>{}, ModelD::make_state(), 0.0, 20.0, 0.01, NullObserver{});
+  const Vector6<float> nu = Model::velocity(res.state);
+  const Vector6<double> nud = ModelD::velocity(resd.state);
+  CHECK(nu(0) > 0.1f);
+  for (int i = 0; i < 6; ++i) CHECK(double(nu(i)) == Approx(nud(i)).epsilon(1e-3).scale(1.0));
+}
