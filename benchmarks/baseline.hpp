@@ -111,8 +111,8 @@ struct SixDofEuler {
     dx[10] = (Mt - c4 - p->M_qq * q * std::fabs(q)) * p->invM[4];
     dx[11] = (N - c5 - p->N_rr * r * std::fabs(r)) * p->invM[5];
     // Kinematics
-    const double cf = std::cos(phi), sf = std::sin(phi), ct = std::cos(theta),
-                 st = std::sin(theta), cp = std::cos(psi), sp = std::sin(psi);
+    const double cf = std::cos(phi), sf = std::sin(phi), ct = std::cos(theta), st = std::sin(theta),
+                 cp = std::cos(psi), sp = std::sin(psi);
     dx[0] = cp * ct * u + (-sp * cf + cp * st * sf) * v + (sp * sf + cp * cf * st) * w;
     dx[1] = sp * ct * u + (cp * cf + sf * st * sp) * v + (-cp * sf + st * sp * cf) * w;
     dx[2] = -st * u + ct * sf * v + ct * cf * w;

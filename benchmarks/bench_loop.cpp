@@ -46,8 +46,8 @@ void BM_circle(benchmark::State& state) {
   }
   state.counters["steps"] = double(r.steps);
   state.counters["rejected"] = double(r.rejected);
-  state.counters["RTF"] = benchmark::Counter(60.0 * double(state.iterations()),
-                                             benchmark::Counter::kIsRate);
+  state.counters["RTF"] =
+      benchmark::Counter(60.0 * double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["x"] = r.state(0);
   state.counters["y"] = r.state(1);
   state.counters["psi"] = r.state(2);

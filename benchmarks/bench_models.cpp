@@ -101,9 +101,9 @@ void BM_baseline_rk4(benchmark::State& state) {
   set_step_counters(state, double(state.iterations()), kStep);
 }
 
-#define LUMBRICUS_MODEL_BENCHMARKS(M, NAME)                                   \
-  BENCHMARK(BM_derivative<M>)->Name("derivative/" NAME);                      \
-  BENCHMARK(BM_rk4<M>)->Name("rk4/" NAME);                                    \
+#define LUMBRICUS_MODEL_BENCHMARKS(M, NAME)              \
+  BENCHMARK(BM_derivative<M>)->Name("derivative/" NAME); \
+  BENCHMARK(BM_rk4<M>)->Name("rk4/" NAME);               \
   BENCHMARK(BM_dopri5<M>)->Name("dopri5_controlled/" NAME)
 
 LUMBRICUS_MODEL_BENCHMARKS(Surge<>, "Surge");

@@ -24,12 +24,12 @@ int main() {
   const auto& v = vehicle();
   const SurgeYaw<> m(v);
   const auto& B = v.thrusters().matrix();
-  std::printf("{\n  \"constants\": {\"m_u\": %.17g, \"m_r\": %.17g, \"X_uu\": %.17g, "
-              "\"N_rr\": %.17g, \"L_L\": %.17g, \"L_R\": %.17g, \"F_L\": %.17g, \"F_R\": %.17g, "
-              "\"t1\": 60.0},\n",
-              v.mass_matrix()(0, 0), v.mass_matrix()(5, 5), v.damping().X_uu,
-              v.damping().N_r_absr, B(5, 0), -B(5, 1), presets::Fang2021Data::circle_F_L,
-              presets::Fang2021Data::circle_F_R);
+  std::printf(
+      "{\n  \"constants\": {\"m_u\": %.17g, \"m_r\": %.17g, \"X_uu\": %.17g, "
+      "\"N_rr\": %.17g, \"L_L\": %.17g, \"L_R\": %.17g, \"F_L\": %.17g, \"F_R\": %.17g, "
+      "\"t1\": 60.0},\n",
+      v.mass_matrix()(0, 0), v.mass_matrix()(5, 5), v.damping().X_uu, v.damping().N_r_absr, B(5, 0),
+      -B(5, 1), presets::Fang2021Data::circle_F_L, presets::Fang2021Data::circle_F_R);
   std::printf("  \"runs\": [\n");
   const std::pair<double, double> tols[] = {{1e-3, 1e-6}, {1e-10, 1e-12}};
   for (std::size_t i = 0; i < 2; ++i) {
@@ -53,10 +53,11 @@ int main() {
       per_run.push_back((cpu_seconds() - t0) / double(n));
     }
     std::sort(per_run.begin(), per_run.end());
-    std::printf("    {\"rtol\": %g, \"atol\": %g, \"seconds\": %.6e, \"steps\": %zu, "
-                "\"rejected\": %zu, \"state\": [%.17g, %.17g, %.17g, %.17g, %.17g]}%s\n",
-                rtol, atol, per_run[per_run.size() / 2], r.steps, r.rejected, r.state(0),
-                r.state(1), r.state(2), r.state(3), r.state(4), i == 0 ? "," : "");
+    std::printf(
+        "    {\"rtol\": %g, \"atol\": %g, \"seconds\": %.6e, \"steps\": %zu, "
+        "\"rejected\": %zu, \"state\": [%.17g, %.17g, %.17g, %.17g, %.17g]}%s\n",
+        rtol, atol, per_run[per_run.size() / 2], r.steps, r.rejected, r.state(0), r.state(1),
+        r.state(2), r.state(3), r.state(4), i == 0 ? "," : "");
   }
   std::printf("  ]\n}\n");
   return 0;

@@ -56,13 +56,20 @@ inline void set_step_counters(benchmark::State& state, double steps, double dt) 
 
 template <class Model>
 constexpr const char* model_name() {
-  if constexpr (std::is_same_v<Model, Surge<>>) return "Surge";
-  else if constexpr (std::is_same_v<Model, Heave<>>) return "Heave";
-  else if constexpr (std::is_same_v<Model, SurgeYaw<>>) return "SurgeYaw";
-  else if constexpr (std::is_same_v<Model, Planar<>>) return "Planar";
-  else if constexpr (std::is_same_v<Model, Vertical<>>) return "Vertical";
-  else if constexpr (std::is_same_v<Model, SixDof<>>) return "SixDofEuler";
-  else return "SixDofQuaternion";
+  if constexpr (std::is_same_v<Model, Surge<>>)
+    return "Surge";
+  else if constexpr (std::is_same_v<Model, Heave<>>)
+    return "Heave";
+  else if constexpr (std::is_same_v<Model, SurgeYaw<>>)
+    return "SurgeYaw";
+  else if constexpr (std::is_same_v<Model, Planar<>>)
+    return "Planar";
+  else if constexpr (std::is_same_v<Model, Vertical<>>)
+    return "Vertical";
+  else if constexpr (std::is_same_v<Model, SixDof<>>)
+    return "SixDofEuler";
+  else
+    return "SixDofQuaternion";
 }
 
 // The circle manoeuvre of the paper (Fig. 12a/b): SurgeYaw from rest, F_L = 10 N, F_R = -5 N,
@@ -72,8 +79,8 @@ struct CircleResult {
   std::size_t steps = 0, rejected = 0;
 };
 inline CircleResult circle(const SurgeYaw<>& model, double rtol, double atol) {
-  const Vector4<double> f(presets::Fang2021Data::circle_F_L, presets::Fang2021Data::circle_F_R,
-                          0.0, 0.0);
+  const Vector4<double> f(presets::Fang2021Data::circle_F_L, presets::Fang2021Data::circle_F_R, 0.0,
+                          0.0);
   auto sys = make_system(model, f);
   auto stepper = steppers::make_controlled<steppers::dopri5<SurgeYaw<>>>(atol, rtol);
   auto res = simulate(sys, stepper, SurgeYaw<>::make_state(), 0.0, 60.0, 60.0, NullObserver{});

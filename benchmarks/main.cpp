@@ -33,11 +33,15 @@ void check_baseline(const char* name) {
     scale = std::max(scale, std::abs(x(i)));
     diff = std::max(diff, std::abs(x(i) - xb[i]));
   }
-  std::printf("baseline check %-12s: max |library - baseline| / max |x| = %.2e after 1000 rk4 "
-              "steps (limit 1e-12)\n", name, diff / scale);
+  std::printf(
+      "baseline check %-12s: max |library - baseline| / max |x| = %.2e after 1000 rk4 "
+      "steps (limit 1e-12)\n",
+      name, diff / scale);
   if (!(diff <= 1e-12 * scale)) {
-    std::fprintf(stderr, "lumbricus_benchmarks: the baseline of %s disagrees with the library; "
-                         "the comparison would be meaningless\n", name);
+    std::fprintf(stderr,
+                 "lumbricus_benchmarks: the baseline of %s disagrees with the library; "
+                 "the comparison would be meaningless\n",
+                 name);
     std::exit(2);
   }
 }
@@ -68,18 +72,21 @@ void print_sizes() {
 
 void print_circle() {
   const SurgeYaw<> m(vehicle());
-  std::printf("\ncircle manoeuvre, 60 s, F_L = 10 N, F_R = -5 N, controlled dopri5, final state:\n");
+  std::printf(
+      "\ncircle manoeuvre, 60 s, F_L = 10 N, F_R = -5 N, controlled dopri5, final state:\n");
   for (auto [rtol, atol] : {std::pair{1e-3, 1e-6}, std::pair{1e-10, 1e-12}}) {
     const CircleResult r = circle(m, rtol, atol);
-    std::printf("  rtol %.0e atol %.0e: x %.12f y %.12f psi %.12f u %.12f r %.12f (%zu steps, "
-                "%zu rejected)\n", rtol, atol, r.state(0), r.state(1), r.state(2), r.state(3),
-                r.state(4), r.steps, r.rejected);
+    std::printf(
+        "  rtol %.0e atol %.0e: x %.12f y %.12f psi %.12f u %.12f r %.12f (%zu steps, "
+        "%zu rejected)\n",
+        rtol, atol, r.state(0), r.state(1), r.state(2), r.state(3), r.state(4), r.steps,
+        r.rejected);
   }
 }
 
 // Console output as usual, plus the median (or single) CPU time per iteration of every run.
 class RatioReporter : public benchmark::ConsoleReporter {
-public:
+ public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs) {
       if (r.error_occurred) continue;
@@ -105,22 +112,23 @@ public:
     return it == p99_.end() ? -1.0 : it->second;
   }
 
-private:
+ private:
   std::map<std::string, double> median_, single_, p99_;
 };
 
 void print_ratios(const RatioReporter& rep) {
-  std::printf("\nlibrary / hand-written baseline (CPU time per call, same run; target for rk4 <= "
-              "1.10):\n");
+  std::printf(
+      "\nlibrary / hand-written baseline (CPU time per call, same run; target for rk4 <= "
+      "1.10):\n");
   for (const char* model : {"SurgeYaw", "SixDofEuler"}) {
     for (const char* what : {"derivative", "rk4"}) {
       const double lib = rep.time(std::string(what) + "/" + model);
       const double base = rep.time(std::string(what) + "_baseline/" + model);
       if (lib < 0 || base < 0) continue;
-      std::printf("  %-10s %-12s library %8.1f ns  baseline %8.1f ns  ratio %.3f%s\n", what,
-                  model, lib, base, lib / base,
-                  std::string(what) == "rk4" ? (lib / base <= 1.10 ? "  (met)" : "  (MISSED)")
-                                             : "");
+      std::printf(
+          "  %-10s %-12s library %8.1f ns  baseline %8.1f ns  ratio %.3f%s\n", what, model, lib,
+          base, lib / base,
+          std::string(what) == "rk4" ? (lib / base <= 1.10 ? "  (met)" : "  (MISSED)") : "");
     }
   }
   for (const char* model : {"SurgeYaw", "SixDofEuler", "SixDofQuaternion"}) {

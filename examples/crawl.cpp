@@ -26,7 +26,8 @@ namespace {
 constexpr int exit_usage = 2;
 constexpr int exit_io = 1;
 
-constexpr std::string_view usage = R"(usage: crawl --segments N --modules K --anchoring NA --relaxing NR
+constexpr std::string_view usage =
+    R"(usage: crawl --segments N --modules K --anchoring NA --relaxing NR
              [--dl METRES] [--dt SECONDS] [--actuations COUNT] [--efficiency E]
              [--samples-per-actuation S] [--csv FILE]
 
@@ -65,9 +66,8 @@ struct UsageError {
 // Names of the library's gait parameters as the command line spells them.
 std::string flag_of_parameter(const std::string& parameter) {
   static const std::map<std::string, std::string> flags{
-      {"N", "--segments"}, {"k", "--modules"},       {"nA", "--anchoring"},
-      {"nR", "--relaxing"}, {"dl", "--dl"},          {"dt", "--dt"},
-      {"efficiency", "--efficiency"}};
+      {"N", "--segments"}, {"k", "--modules"}, {"nA", "--anchoring"},         {"nR", "--relaxing"},
+      {"dl", "--dl"},      {"dt", "--dt"},     {"efficiency", "--efficiency"}};
   const auto it = flags.find(parameter);
   return it == flags.end() ? parameter : it->second;
 }

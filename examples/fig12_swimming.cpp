@@ -31,9 +31,10 @@ int main(int argc, char** argv) {
   }
   std::cout << "Fig. 12: swimming of the fang2021 robot (lumbricus::presets::fang2021)\n\n";
   table::print(paper::fig12_rows(prefix));
-  std::cout << "\nThe SurgeYaw rows reproduce the paper's ODE45 numbers (the damping was identified\n"
-               "from them). Planar/SixDof keep sway: the Munk moment and the sway drag give a\n"
-               "tighter, slower circle with the same forces (physics, not a bug).\n";
+  std::cout
+      << "\nThe SurgeYaw rows reproduce the paper's ODE45 numbers (the damping was identified\n"
+         "from them). Planar/SixDof keep sway: the Munk moment and the sway drag give a\n"
+         "tighter, slower circle with the same forces (physics, not a bug).\n";
   if (png) {
     const plot::Outcome plotted = plot::run_script("plot_fig12.sh", {prefix});
     if (plotted == plot::Outcome::done)

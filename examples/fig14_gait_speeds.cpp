@@ -32,9 +32,10 @@ int main(int argc, char** argv) {
 
   namespace paper = lumbricus::fang2021_gait;
   const auto library = paper::table1_speeds();
-  std::printf("Fig. 14: average speed of the Table 1 gaits, Eq. (11), N = %d, dl = %.3f cm, "
-              "dt = %.0f s\n",
-              paper::segments, 100 * paper::stroke, paper::actuation_time);
+  std::printf(
+      "Fig. 14: average speed of the Table 1 gaits, Eq. (11), N = %d, dl = %.3f cm, "
+      "dt = %.0f s\n",
+      paper::segments, 100 * paper::stroke, paper::actuation_time);
   std::printf("gait  k nA nR  period [s]  paper [cm/s]  lumbricus [cm/s]  difference\n");
   std::string rows;
   for (std::size_t i = 0; i < library.size(); ++i) {
@@ -42,16 +43,16 @@ int main(int argc, char** argv) {
     const double paper_cm = 100 * paper::table1_paper_speeds[i];
     const double ours_cm = 100 * library[i];
     std::printf("%4zu  %d %2d %2d  %10.1f  %12.3f  %16.5f  %+10.5f\n", i + 1, g.modules(),
-                g.anchoring(), g.relaxing(),
-                lumbricus::gait_period(g, paper::actuation_time), paper_cm, ours_cm,
-                ours_cm - paper_cm);
+                g.anchoring(), g.relaxing(), lumbricus::gait_period(g, paper::actuation_time),
+                paper_cm, ours_cm, ours_cm - paper_cm);
     rows += std::to_string(i + 1) + ',' + std::to_string(g.modules()) + ',' +
             std::to_string(g.anchoring()) + ',' + std::to_string(g.relaxing()) + ',' +
             std::to_string(paper_cm) + ',' + std::to_string(ours_cm) + '\n';
   }
-  std::printf("maximum: gait 5 (nA = 1, nR = 2) %.3f cm/s; minimum: gait 4 (nA = 4, nR = 1) "
-              "%.3f cm/s\n",
-              100 * library[4], 100 * library[3]);
+  std::printf(
+      "maximum: gait 5 (nA = 1, nR = 2) %.3f cm/s; minimum: gait 4 (nA = 4, nR = 1) "
+      "%.3f cm/s\n",
+      100 * library[4], 100 * library[3]);
 
   const bool temporary = csv_path.empty() && !png_path.empty();
   if (temporary)

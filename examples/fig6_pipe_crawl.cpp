@@ -40,15 +40,17 @@ int main(int argc, char** argv) {
   const double duration = paper::measured_duration;
   const double ours = paper::displacement_in_10_periods();
 
-  std::printf("Fig. 6: gait (k, nA, nR) = (1, 1, 1), N = %d, servo %.0f deg -> dl = %.2f mm, "
-              "dt = %.0f s, period %.0f s\n",
-              paper::segments, paper::servo_angle * 180 / 3.14159265358979323846,
-              1000 * paper::stroke, paper::actuation_time, crawler.kinematics().period());
-  std::printf("anchoring: contracted segment %.1f mm in the %.0f mm pipe (relaxed %.0f mm): %s, "
-              "interference %.1f mm\n",
-              1000 * contact.contracted_diameter, 1000 * contact.pipe_diameter,
-              1000 * paper::relaxed_body_diameter, contact.anchors ? "anchors" : "does NOT anchor",
-              1000 * contact.radial_interference());
+  std::printf(
+      "Fig. 6: gait (k, nA, nR) = (1, 1, 1), N = %d, servo %.0f deg -> dl = %.2f mm, "
+      "dt = %.0f s, period %.0f s\n",
+      paper::segments, paper::servo_angle * 180 / 3.14159265358979323846, 1000 * paper::stroke,
+      paper::actuation_time, crawler.kinematics().period());
+  std::printf(
+      "anchoring: contracted segment %.1f mm in the %.0f mm pipe (relaxed %.0f mm): %s, "
+      "interference %.1f mm\n",
+      1000 * contact.contracted_diameter, 1000 * contact.pipe_diameter,
+      1000 * paper::relaxed_body_diameter, contact.anchors ? "anchors" : "does NOT anchor",
+      1000 * contact.radial_interference());
   std::printf("                     paper     lumbricus\n");
   std::printf("displacement, 60 s   %.3f m   %.6f m  (ideal, Eq. 11: %.4f m)\n",
               paper::measured_displacement, ours, ideal.sample(duration).mean);

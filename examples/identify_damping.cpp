@@ -23,7 +23,8 @@ void report(const char* title, const IdentificationResult& r, const Damping<doub
     std::printf("  refused (%s): %s\n", to_string(r.status), r.message.c_str());
     return;
   }
-  std::printf("  %-8s %14s %14s %12s %12s\n", "coef", "identified", "reference", "rel. diff", "std. error");
+  std::printf("  %-8s %14s %14s %12s %12s\n", "coef", "identified", "reference", "rel. diff",
+              "std. error");
   for (std::size_t i = 0; i < r.names.size(); ++i) {
     const double v = r.values(static_cast<Eigen::Index>(i));
     const double ref = reference ? reference->get(r.names[i]) : 0.0;
@@ -31,12 +32,14 @@ void report(const char* title, const IdentificationResult& r, const Damping<doub
                 reference && ref != 0 ? (v - ref) / ref : 0.0,
                 r.standard_errors(static_cast<Eigen::Index>(i)));
   }
-  std::printf("  equations %zu, degrees of freedom %d, rank %d, condition number %.4g (scaled %.4g)\n",
-              r.equation_labels.size(), r.degrees_of_freedom, r.rank, r.condition_number,
-              r.scaled_condition_number);
+  std::printf(
+      "  equations %zu, degrees of freedom %d, rank %d, condition number %.4g (scaled %.4g)\n",
+      r.equation_labels.size(), r.degrees_of_freedom, r.rank, r.condition_number,
+      r.scaled_condition_number);
   for (std::size_t k = 0; k < r.equation_labels.size(); ++k)
     std::printf("    %-16s residual %11.3e (relative %10.3e)\n", r.equation_labels[k].c_str(),
-                r.residuals(static_cast<Eigen::Index>(k)), r.relative_residuals(static_cast<Eigen::Index>(k)));
+                r.residuals(static_cast<Eigen::Index>(k)),
+                r.relative_residuals(static_cast<Eigen::Index>(k)));
   if (!r.physical) std::printf("  warning: a direct coefficient came out negative (not passive)\n");
 }
 
@@ -74,19 +77,23 @@ int main() {
   for (double F : {0.3, 1.0, 2.5, 5.0, 9.0}) {
     const double u = trim(Surge<>(veh), Vector4<double>(F / 2, F / 2, 0, 0)).nu(0);
     const double w = trim(Heave<>(veh), Vector4<double>(0, 0, F / 2, F / 2)).nu(2);
-    trials.push_back(forward_trial(F, u * (1 + noise(rng)), "fwd " + std::to_string(F).substr(0, 3)));
-    trials.push_back(sinking_trial(F, w * (1 + noise(rng)), "sink " + std::to_string(F).substr(0, 3)));
+    trials.push_back(
+        forward_trial(F, u * (1 + noise(rng)), "fwd " + std::to_string(F).substr(0, 3)));
+    trials.push_back(
+        sinking_trial(F, w * (1 + noise(rng)), "sink " + std::to_string(F).substr(0, 3)));
   }
   report("3. linear + quadratic surge and heave from 5 forces each, 0.2 % noise (seed 20210101)",
          identify_damping(prior, trials, {"X_u", "X_uu", "Z_w", "Z_w|w|"}), &truth);
 
   // 4. Problems that do not determine the coefficients are refused, with the reason.
-  report("4a. linear + quadratic surge from the single forward trial",
-         identify_damping(prior, std::vector<SteadyTrial>{forward_trial(0.6, 0.374)}, {"X_u", "X_uu"}),
-         nullptr);
+  report(
+      "4a. linear + quadratic surge from the single forward trial",
+      identify_damping(prior, std::vector<SteadyTrial>{forward_trial(0.6, 0.374)}, {"X_u", "X_uu"}),
+      nullptr);
   report("4b. linear + quadratic surge from two trials at the same speed",
-         identify_damping(prior, std::vector<SteadyTrial>{forward_trial(0.6, 0.374, "run 1"),
-                                                          forward_trial(0.6, 0.374, "run 2")},
+         identify_damping(prior,
+                          std::vector<SteadyTrial>{forward_trial(0.6, 0.374, "run 1"),
+                                                   forward_trial(0.6, 0.374, "run 2")},
                           {"X_u", "X_uu"}),
          nullptr);
   return 0;

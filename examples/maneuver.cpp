@@ -68,7 +68,8 @@ int main(int argc, char** argv) {
     o.thrust = cli::parse_list<4>("--thrust", args.get("--thrust"));
     trim = args.has("--trim");
     if (trim) {
-      for (const char* f : {"--duration", "--dt", "--stepper", "--rtol", "--atol", "--initial", "--csv"})
+      for (const char* f :
+           {"--duration", "--dt", "--stepper", "--rtol", "--atol", "--initial", "--csv"})
         if (args.has(f)) throw cli::UsageError{f, "does not apply with --trim"};
       if (args.has("--current")) o.current = cli::parse_list<3>("--current", args.get("--current"));
       return run_trim(model, o);
@@ -81,8 +82,9 @@ int main(int argc, char** argv) {
     if (args.has("--stepper")) {
       o.stepper = args.get("--stepper");
       if (!swim::known_stepper(o.stepper))
-        throw cli::UsageError{"--stepper", "unknown stepper '" + o.stepper +
-                                               "' (rk4|dopri5|cash-karp|fehlberg78|bulirsch-stoer)"};
+        throw cli::UsageError{
+            "--stepper",
+            "unknown stepper '" + o.stepper + "' (rk4|dopri5|cash-karp|fehlberg78|bulirsch-stoer)"};
     }
     if (args.has("--rtol")) o.rtol = cli::parse_positive("--rtol", args.get("--rtol"));
     if (args.has("--atol")) o.atol = cli::parse_positive("--atol", args.get("--atol"));

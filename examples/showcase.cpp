@@ -39,11 +39,12 @@ std::vector<table::Row> transition_rows() {
   const auto f = lumbricus::fang2021_transition::fig10_summary<>(30.0);
   return {
       {"Fig. 10 crawl speed before the exit, (1,1,1)", 1000 * g::measured_speed,
-       1000 * f.crawl_speed, "mm/s", "pipe 1.8 m; module at the mouth at t = " +
-                                         std::to_string(f.exit_time) + " s"},
-      {"Fig. 10 swimming speed 30 s after the expansion", lumbricus::presets::Fang2021Data::forward_speed,
-       f.speed_after, "m/s", "F_L = F_R = 0.3 N; expanded at t = " +
-                                 std::to_string(f.expanded_time) + " s; paper: steady 0.374"},
+       1000 * f.crawl_speed, "mm/s",
+       "pipe 1.8 m; module at the mouth at t = " + std::to_string(f.exit_time) + " s"},
+      {"Fig. 10 swimming speed 30 s after the expansion",
+       lumbricus::presets::Fang2021Data::forward_speed, f.speed_after, "m/s",
+       "F_L = F_R = 0.3 N; expanded at t = " + std::to_string(f.expanded_time) +
+           " s; paper: steady 0.374"},
   };
 }
 std::vector<table::Row> identification_rows() {
@@ -94,8 +95,10 @@ void fig13_statements() {
       infinite_on_diagonal = infinite_on_diagonal && std::isinf(diag.turning.diameter);
   }
   std::printf("\nFig. 13 (the paper states these; lumbricus checks them on a grid):\n");
-  std::printf("  (a) horizontal faster than vertical at every coupled force 0.2..20 N: %s "
-              "(ratio %.3f = sqrt(Z_w|w| / X_uu))\n", faster ? "yes" : "NO", ratio);
+  std::printf(
+      "  (a) horizontal faster than vertical at every coupled force 0.2..20 N: %s "
+      "(ratio %.3f = sqrt(Z_w|w| / X_uu))\n",
+      faster ? "yes" : "NO", ratio);
   std::printf("  (b) tangential speed 0 wherever F_L = -F_R (spinning on the spot): %s\n",
               zero_on_antidiagonal ? "yes" : "NO");
   std::printf("  (c) diameter infinite wherever F_L = F_R != 0 (straight line): %s\n",

@@ -12,5 +12,8 @@ jobs="$(nproc)"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE="${LUMBRICUS_BUILD_TYPE:-Release}" \
   -DLUMBRICUS_BUILD_BENCHMARKS="${LUMBRICUS_BENCHMARKS:-OFF}" -DLUMBRICUS_BUILD_EXAMPLES=ON \
   -DLUMBRICUS_BUILD_TESTS=ON "$@"
+start=$SECONDS
 cmake --build "$build" --parallel "$jobs"
+built=$SECONDS
 ctest --test-dir "$build" --output-on-failure --parallel "$jobs"
+echo "run-tests: built in $((built - start)) s, tested in $((SECONDS - built)) s ($build)"

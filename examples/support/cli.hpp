@@ -28,8 +28,7 @@ inline double parse_number(const std::string& flag, const std::string& text) {
   if (text.empty()) throw UsageError{flag, "needs a number"};
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size())
-    throw UsageError{flag, "is not a number: '" + text + "'"};
+  if (end != text.c_str() + text.size()) throw UsageError{flag, "is not a number: '" + text + "'"};
   if (!std::isfinite(v)) throw UsageError{flag, "must be finite (got '" + text + "')"};
   return v;
 }
@@ -66,7 +65,7 @@ std::array<double, N> parse_list(const std::string& flag, const std::string& tex
 
 /// Parsed flags: "--name value" pairs and bare switches, each checked against a spec.
 class Args {
-public:
+ public:
   /// @param valued flags that take a value; @param switches flags that take none
   Args(int argc, char** argv, std::vector<std::string> valued, std::vector<std::string> switches) {
     auto known = [](const std::vector<std::string>& v, const std::string& s) {
@@ -108,7 +107,7 @@ public:
     return it->second;
   }
 
-private:
+ private:
   std::map<std::string, std::string> values_;
 };
 

@@ -14,7 +14,8 @@ Summary run(const Options& o) {
   using State = typename Model::state_type;
   const Current<double> current{Vector3<double>(o.current[0], o.current[1], o.current[2])};
   const Model model(presets::fang2021<double>(), current);
-  auto system = make_system(model, Vector4<double>(o.thrust[0], o.thrust[1], o.thrust[2], o.thrust[3]));
+  auto system =
+      make_system(model, Vector4<double>(o.thrust[0], o.thrust[1], o.thrust[2], o.thrust[3]));
   Vector6<double> nu0;
   for (int i = 0; i < 6; ++i) nu0(i) = o.initial[static_cast<std::size_t>(i)];
   const State x0 = Model::make_state(Vector6<double>::Zero(), nu0);
@@ -49,8 +50,10 @@ Summary run(const Options& o) {
     steppers::bulirsch_stoer<Model> s(o.atol, o.rtol);
     res = simulate(system, s, x0, 0.0, o.duration, o.dt, std::ref(obs));
   } else {
-    throw lumbricus::invalid_parameter("stepper", "one of rk4, dopri5, cash-karp, fehlberg78, "
-                                                  "bulirsch-stoer (got '" + o.stepper + "')");
+    throw lumbricus::invalid_parameter("stepper",
+                                       "one of rk4, dopri5, cash-karp, fehlberg78, "
+                                       "bulirsch-stoer (got '" +
+                                           o.stepper + "')");
   }
   Summary sum;
   sum.t = res.time;

@@ -2,8 +2,8 @@
 /// @file
 /// @brief Module umbrella: odeint bridge, systems and inputs, simulate(), observers.
 #include <lumbricus/integration/circle_fit.hpp>
-#include <lumbricus/integration/odeint.hpp>
 #include <lumbricus/integration/observers.hpp>
+#include <lumbricus/integration/odeint.hpp>
 #include <lumbricus/integration/realtime.hpp>
 #include <lumbricus/integration/simulate.hpp>
 #include <lumbricus/integration/system.hpp>

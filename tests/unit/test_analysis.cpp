@@ -26,13 +26,15 @@ const Vehicle<double, 4>& robot() {
   return v;
 }
 
-double total_mass(int k) { return robot().mass_matrix()(k, k); }
+double total_mass(int k) {
+  return robot().mass_matrix()(k, k);
+}
 
 template <class Model>
 typename Model::state_type settle(const Model& m, const F4& f, double t_end, double dt = 0.01) {
   auto sys = make_system(m, f);
-  auto res = simulate(sys, steppers::rk4<Model>{}, Model::make_state(), 0.0, t_end, dt,
-                      NullObserver{});
+  auto res =
+      simulate(sys, steppers::rk4<Model>{}, Model::make_state(), 0.0, t_end, dt, NullObserver{});
   return res.state;
 }
 
@@ -46,7 +48,9 @@ std::string joined(const std::vector<std::string>& lines) {
   return s;
 }
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 }  // namespace
 
@@ -55,13 +59,16 @@ TEST_CASE("closed forms: the root solves the one-DOF balance, and none exists wi
     const auto x = one_dof_steady_velocity(0.7, 2.5, 0.3, 1.5, F);
     REQUIRE(x.has_value());
     const double a = *x >= 0 ? 0.7 : 0.3, b = *x >= 0 ? 2.5 : 1.5;
-    CHECK(std::copysign(a * std::abs(*x) + b * (*x) * (*x), *x) == doctest::Approx(F).epsilon(1e-14));
+    CHECK(std::copysign(a * std::abs(*x) + b * (*x) * (*x), *x) ==
+          doctest::Approx(F).epsilon(1e-14));
   }
   CHECK_FALSE(one_dof_steady_velocity(0, 0, 0, 0, 1.0).has_value());
   CHECK(one_dof_steady_velocity(0, 0, 0, 0, 0.0).value() == 0.0);
   const Damping<double> d = presets::fang2021_damping();
-  CHECK(surge_steady_speed(d, D::forward_force).value() == doctest::Approx(D::forward_speed).epsilon(1e-14));
-  CHECK(heave_steady_speed(d, D::sinking_force).value() == doctest::Approx(D::sinking_speed).epsilon(1e-14));
+  CHECK(surge_steady_speed(d, D::forward_force).value() ==
+        doctest::Approx(D::forward_speed).epsilon(1e-14));
+  CHECK(heave_steady_speed(d, D::sinking_force).value() ==
+        doctest::Approx(D::sinking_speed).epsilon(1e-14));
   CHECK(surge_steady_speed(d, -0.6).value() == doctest::Approx(-D::forward_speed).epsilon(1e-14));
 }
 
@@ -156,7 +163,8 @@ TEST_CASE("quadratic-damping transient closed form matches the simulation of Eq.
   const double Xuu = robot().damping().X_uu;
   for (double T : {0.5, 2.0, 8.0}) {
     const auto x = settle(m, f, T, 1e-3);
-    CHECK(x(1) == doctest::Approx(quadratic_damping_transient(Xuu, 0.6, total_mass(0), T)).epsilon(1e-9));
+    CHECK(x(1) ==
+          doctest::Approx(quadratic_damping_transient(Xuu, 0.6, total_mass(0), T)).epsilon(1e-9));
   }
 }
 
@@ -184,7 +192,8 @@ TEST_CASE("no steady state: a net load in an undamped DOF is reported, not a num
   TrimOptions bad;
   bad.max_iterations = 0;
   CHECK_THROWS_AS((void)trim(m, F4(1, 1, 0, 0), bad), invalid_parameter);
-  CHECK_THROWS_WITH_AS((void)trim(m, F4(NAN, 1, 0, 0)), doctest::Contains("forces"), invalid_parameter);
+  CHECK_THROWS_WITH_AS((void)trim(m, F4(NAN, 1, 0, 0)), doctest::Contains("forces"),
+                       invalid_parameter);
 }
 
 TEST_CASE("stability: the circle of Eq. (4) is stable with the analytic eigenvalues") {
@@ -224,7 +233,8 @@ TEST_CASE("pose: a current makes a turning state non-stationary, a straight one 
   CHECK_FALSE(circle.pose_independent);
   const auto line = trim(m, F4(0.3, 0.3, 0, 0));
   REQUIRE(line.converged());
-  CHECK(line.nu(0) == doctest::Approx(D::forward_speed + 0.2).epsilon(1e-12));  // damping acts on nu_r
+  CHECK(line.nu(0) ==
+        doctest::Approx(D::forward_speed + 0.2).epsilon(1e-12));  // damping acts on nu_r
   // The preset (W = B, r_g = r_b = 0) is pose independent.
   CHECK(trim(SixDof<>(robot()), F4(10, -5, 0, 0)).pose_independent);
 }
@@ -239,10 +249,12 @@ TEST_CASE("Fig. 13(a): horizontal always faster than vertical for the same coupl
     CHECK(p.horizontal_speed > p.vertical_speed);
     CHECK(p.horizontal_speed / p.vertical_speed == doctest::Approx(std::sqrt(d.Z_w_absw / d.X_uu)));
   }
-  for (std::size_t i = 1; i < pts.size(); ++i) CHECK(pts[i].horizontal_speed > pts[i - 1].horizontal_speed);
+  for (std::size_t i = 1; i < pts.size(); ++i)
+    CHECK(pts[i].horizontal_speed > pts[i - 1].horizontal_speed);
 }
 
-TEST_CASE("Fig. 13(b)/(c): zero speed on F_L = -F_R, infinite diameter on F_L = F_R, mirror symmetry") {
+TEST_CASE(
+    "Fig. 13(b)/(c): zero speed on F_L = -F_R, infinite diameter on F_L = F_R, mirror symmetry") {
   const auto grid = linspace(-10, 10, 21);
   const TurningMap map = turning_map(SurgeYaw<>(robot()), grid, grid, SweepOptions{2, {}});
   const std::size_t n = grid.size();
@@ -290,7 +302,9 @@ TEST_CASE("Fig. 13(b)/(c): zero speed on F_L = -F_R, infinite diameter on F_L = 
   std::stringstream ss;
   ss << is.rdbuf();
   const std::string csv = ss.str();
-  CHECK(csv.rfind("F_L,F_R,status,u,v,r,speed,diameter,log10_diameter,category,direction,stability\n", 0) == 0);
+  CHECK(
+      csv.rfind("F_L,F_R,status,u,v,r,speed,diameter,log10_diameter,category,direction,stability\n",
+                0) == 0);
   CHECK(contains(csv, ",inf,inf,straight,"));
   CHECK(contains(csv, ",0,-inf,spin,"));
   CHECK_FALSE(contains(csv, "nan"));
@@ -350,7 +364,8 @@ TEST_CASE("identification recovers the fang2021 damping from the paper's three O
   CHECK(r.physical);
   // The circle's surge equation too: X_uu from two trials, a 0.1 % consistency residual.
   auto joint_trials = paper;
-  joint_trials[2] = circle_trial(D::circle_F_L, D::circle_F_R, D::circle_speed, D::circle_diameter, true);
+  joint_trials[2] =
+      circle_trial(D::circle_F_L, D::circle_F_R, D::circle_speed, D::circle_diameter, true);
   const auto j = identify_damping(prior, joint_trials, names);
   REQUIRE(j.ok());
   CHECK(j.degrees_of_freedom == 1);
@@ -362,7 +377,8 @@ TEST_CASE("identification recovers the fang2021 damping from the paper's three O
   CHECK(t.turning.diameter == doctest::Approx(D::circle_diameter).epsilon(1e-3));
 }
 
-TEST_CASE("identification of linear + quadratic damping from synthetic trials, with and without noise") {
+TEST_CASE(
+    "identification of linear + quadratic damping from synthetic trials, with and without noise") {
   Damping<double> truth = presets::fang2021_damping();
   truth.X_u = 0.9;
   truth.Z_w = 2.5;
@@ -399,7 +415,8 @@ TEST_CASE("identification of linear + quadratic damping from synthetic trials, w
   // The true values lie within 4 standard errors.
   for (std::size_t i = 0; i < names.size(); ++i) {
     const double tv = truth.get(names[i]);
-    CHECK(std::abs(n.values(static_cast<Eigen::Index>(i)) - tv) < 4 * n.standard_errors(static_cast<Eigen::Index>(i)) + 1e-12);
+    CHECK(std::abs(n.values(static_cast<Eigen::Index>(i)) - tv) <
+          4 * n.standard_errors(static_cast<Eigen::Index>(i)) + 1e-12);
   }
 }
 
@@ -407,14 +424,17 @@ TEST_CASE("identification refuses problems that do not determine the coefficient
   const SixDof<> prior(robot());
   const std::vector<std::string> lin_quad{"X_u", "X_uu"};
   // One trial, two coefficients.
-  const auto one = identify_damping(prior, std::vector<SteadyTrial>{forward_trial(0.6, 0.374)}, lin_quad);
+  const auto one =
+      identify_damping(prior, std::vector<SteadyTrial>{forward_trial(0.6, 0.374)}, lin_quad);
   CHECK(one.status == IdentificationStatus::underdetermined);
   CHECK_FALSE(one.ok());
   CHECK(contains(one.message, "underdetermined"));
   CHECK_THROWS_AS((void)one.value("X_u"), invalid_parameter);
   // Two trials at one speed: rank deficient, naming both.
   const auto same = identify_damping(
-      prior, std::vector<SteadyTrial>{forward_trial(0.6, 0.374, "a"), forward_trial(0.6, 0.374, "b")}, lin_quad);
+      prior,
+      std::vector<SteadyTrial>{forward_trial(0.6, 0.374, "a"), forward_trial(0.6, 0.374, "b")},
+      lin_quad);
   CHECK(same.status == IdentificationStatus::rank_deficient);
   CHECK(contains(same.message, "X_u"));
   CHECK(contains(same.message, "X_uu"));
@@ -426,14 +446,16 @@ TEST_CASE("identification refuses problems that do not determine the coefficient
   CHECK(unused.status == IdentificationStatus::rank_deficient);
   CHECK(contains(unused.message, "N_r|r|"));
   // Invalid input names the parameter.
-  CHECK_THROWS_WITH_AS((void)identify_damping(prior, std::vector<SteadyTrial>{forward_trial(0.6, 0.374)},
-                                              std::vector<std::string>{"X_foo"}),
-                       doctest::Contains("coefficients"), invalid_parameter);
+  CHECK_THROWS_WITH_AS(
+      (void)identify_damping(prior, std::vector<SteadyTrial>{forward_trial(0.6, 0.374)},
+                             std::vector<std::string>{"X_foo"}),
+      doctest::Contains("coefficients"), invalid_parameter);
   CHECK_THROWS_AS((void)identify_damping(prior, std::vector<SteadyTrial>{forward_trial(0.6, 0.374)},
                                          std::vector<std::string>{"X_uu", "X_u|u|"}),
                   invalid_parameter);
   // An equation of a DOF the model does not have.
-  CHECK_THROWS_WITH_AS((void)identify_damping(Surge<>(robot()), std::vector<SteadyTrial>{sinking_trial(2, 0.234)},
-                                              std::vector<std::string>{"Z_w|w|"}),
-                       doctest::Contains("trials[0]"), invalid_parameter);
+  CHECK_THROWS_WITH_AS(
+      (void)identify_damping(Surge<>(robot()), std::vector<SteadyTrial>{sinking_trial(2, 0.234)},
+                             std::vector<std::string>{"Z_w|w|"}),
+      doctest::Contains("trials[0]"), invalid_parameter);
 }

@@ -32,10 +32,16 @@ constexpr double pi = 3.14159265358979323846;
 // contracts the nR segments just behind it; an anchored segment is held still and the nodes
 // are rebuilt from the segment lengths.
 class ReferenceCrawl {
-public:
+ public:
   ReferenceCrawl(int N, int k, int nA, int nR, double dl, double length)
-      : N_(N), k_(k), nA_(nA), nR_(nR), dl_(dl), length_(length),
-        L_(static_cast<std::size_t>(N), length), x_(static_cast<std::size_t>(N) + 1, 0.0) {
+      : N_(N),
+        k_(k),
+        nA_(nA),
+        nR_(nR),
+        dl_(dl),
+        length_(length),
+        L_(static_cast<std::size_t>(N), length),
+        x_(static_cast<std::size_t>(N) + 1, 0.0) {
     for (int m = 0; m < k; ++m) {
       starts_.push_back(m * N / k);
       for (int i = 0; i < nA + nR; ++i) L_[wrap(starts_.back() + i)] -= dl;
@@ -77,7 +83,7 @@ public:
   [[nodiscard]] double node(int i) const { return x_[idx(i)] - x0_[idx(i)]; }
   [[nodiscard]] double mean() const { return midpoint_mean(x_) - midpoint_mean(x0_); }
 
-private:
+ private:
   [[nodiscard]] std::size_t wrap(int j) const { return static_cast<std::size_t>(j % N_); }
   static std::size_t idx(int j) { return static_cast<std::size_t>(j); }
   [[nodiscard]] double midpoint_mean(const std::vector<double>& x) const {
@@ -172,8 +178,8 @@ TEST_CASE("runtime gait errors name the broken parameter") {
   CHECK(thrown_parameter([&] { (void)schedule.state(0, -1); }) == "actuation");
   CHECK(thrown_parameter([&] { (void)schedule.block_start(1, 0); }) == "module");
   std::array<double, 6> too_short{};
-  CHECK(thrown_parameter([&] { GaitKinematics<>(g, 0.01, 1.0).node_displacements(0.0, too_short); })
-        == "out");
+  CHECK(thrown_parameter(
+            [&] { GaitKinematics<>(g, 0.01, 1.0).node_displacements(0.0, too_short); }) == "out");
 }
 
 TEST_CASE("schedule of the paper's gait N = 6, (k, nA, nR) = (1, 1, 1), step by step") {
@@ -227,9 +233,16 @@ TEST_CASE("schedules of other gaits: nR = 2, tight wrap, several modules") {
   const GaitSchedule two(GaitParameters(7, 2, 1, 1));
   CHECK(two.block_start(0, 0) == 0);
   CHECK(two.block_start(1, 0) == 3);
-  CHECK(row(two, 0) == "EAC" "EAC" "-");
-  CHECK(row(two, 1) == "-EAC" "EAC");
-  CHECK(row(two, 2) == "C-EAC" "EA");
+  CHECK(row(two, 0) ==
+        "EAC"
+        "EAC"
+        "-");
+  CHECK(row(two, 1) ==
+        "-EAC"
+        "EAC");
+  CHECK(row(two, 2) ==
+        "C-EAC"
+        "EA");
   CHECK(two.block_start(1, 9) == (3 + 9) % 7);
 }
 
@@ -279,8 +292,7 @@ TEST_CASE("the mean advances exactly V dt per actuation, for many gaits, as held
       for (int i = 0; i <= c.N; ++i)
         REQUIRE(nodes[static_cast<std::size_t>(i)] ==
                 doctest::Approx(reference.node(i)).epsilon(1e-12).scale(dl));
-      REQUIRE(kin.mean_displacement(n * dt) ==
-              doctest::Approx(n * step).epsilon(1e-12).scale(dl));
+      REQUIRE(kin.mean_displacement(n * dt) == doctest::Approx(n * step).epsilon(1e-12).scale(dl));
     }
   }
   CHECK(with_modules > 30);
@@ -371,8 +383,7 @@ TEST_CASE("stroke efficiency reproduces the paper's 0.428 m in 60 s for gait (1,
   const double eta = fang2021_gait::stroke_efficiency;
   CHECK(crawler.sample(7.0).mean - crawler.sample(6.0).mean ==
         doctest::Approx(eta * 4.0 / 6.0 * 0.02773).epsilon(1e-12));
-  CHECK(fang2021_gait::displacement_in_10_periods<float>() ==
-        doctest::Approx(0.428).epsilon(1e-5));
+  CHECK(fang2021_gait::displacement_in_10_periods<float>() == doctest::Approx(0.428).epsilon(1e-5));
 }
 
 TEST_CASE_TEMPLATE("belt arc geometry against hand-computed values", Scalar, float, double) {
@@ -386,9 +397,9 @@ TEST_CASE_TEMPLATE("belt arc geometry against hand-computed values", Scalar, flo
   CHECK(belt_bulge_from_shortening(s, Scalar(0.08 * e3)) ==
         doctest::Approx(3 * 0.08 / (4 * pi)).epsilon(tol));
   // the paper's stroke 27.73 mm (high-precision reference values)
-  CHECK(belt_half_angle(Scalar(0.02773 / 0.08)) ==
-        doctest::Approx(1.529190106882994).epsilon(tol));
-  CHECK(belt_bulge(s, Scalar(0.08 - 0.02773)) == doctest::Approx(0.025069630745514347).epsilon(tol));
+  CHECK(belt_half_angle(Scalar(0.02773 / 0.08)) == doctest::Approx(1.529190106882994).epsilon(tol));
+  CHECK(belt_bulge(s, Scalar(0.08 - 0.02773)) ==
+        doctest::Approx(0.025069630745514347).epsilon(tol));
   CHECK(belt_bulge_from_shortening(s, Scalar(0.003)) ==
         doctest::Approx(0.009361401689592560).epsilon(tol));
   // cord pull: 145 deg on the paper's drum is 27.73 mm

@@ -7,25 +7,25 @@
 
 namespace lumbricus {
 using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 3, 1>>;
-#define LUMBRICUS_INSTANTIATE(S)                                                        \
-  template class RigidBody<S>;                                                          \
-  template class AddedMass<S>;                                                          \
-  template struct Damping<S>;                                                           \
-  template struct Restoring<S>;                                                         \
-  template struct Current<S>;                                                           \
-  template class ThrusterArray<S, 4>;                                                   \
-  template class ThrusterArray<S, 6>;                                                   \
-  template struct FourPropeller<S>;                                                     \
-  template class Vehicle<S, 4>;                                                         \
-  template class SwimmingModel<S, Dofs<Dof::u>>;                                        \
-  template class SwimmingModel<S, Dofs<Dof::w>>;                                        \
-  template class SwimmingModel<S, Dofs<Dof::u, Dof::r>>;                                \
-  template class SwimmingModel<S, Dofs<Dof::u, Dof::v, Dof::r>>;                        \
-  template class SwimmingModel<S, Dofs<Dof::u, Dof::w, Dof::q>>;                        \
+#define LUMBRICUS_INSTANTIATE(S)                                                         \
+  template class RigidBody<S>;                                                           \
+  template class AddedMass<S>;                                                           \
+  template struct Damping<S>;                                                            \
+  template struct Restoring<S>;                                                          \
+  template struct Current<S>;                                                            \
+  template class ThrusterArray<S, 4>;                                                    \
+  template class ThrusterArray<S, 6>;                                                    \
+  template struct FourPropeller<S>;                                                      \
+  template class Vehicle<S, 4>;                                                          \
+  template class SwimmingModel<S, Dofs<Dof::u>>;                                         \
+  template class SwimmingModel<S, Dofs<Dof::w>>;                                         \
+  template class SwimmingModel<S, Dofs<Dof::u, Dof::r>>;                                 \
+  template class SwimmingModel<S, Dofs<Dof::u, Dof::v, Dof::r>>;                         \
+  template class SwimmingModel<S, Dofs<Dof::u, Dof::w, Dof::q>>;                         \
   template class SwimmingModel<S, Dofs<Dof::u, Dof::v, Dof::w, Dof::p, Dof::q, Dof::r>>; \
-  template class SwimmingModel<S, Dofs<Dof::u, Dof::v, Dof::w, Dof::p, Dof::q, Dof::r>, \
-                               QuaternionAttitude>;                                     \
-  template class SwimmingModel<S, Dofs<Dof::u, Dof::p>>;                                \
+  template class SwimmingModel<S, Dofs<Dof::u, Dof::v, Dof::w, Dof::p, Dof::q, Dof::r>,  \
+                               QuaternionAttitude>;                                      \
+  template class SwimmingModel<S, Dofs<Dof::u, Dof::p>>;                                 \
   template class SwimmingModel<S, Dofs<Dof::v, Dof::w, Dof::p, Dof::q>>;
 LUMBRICUS_INSTANTIATE(double)
 LUMBRICUS_INSTANTIATE(float)

@@ -31,7 +31,8 @@ TEST_CASE("rk4's global error falls 16x when the step halves") {
   double err[4];
   const double dts[4] = {0.1, 0.05, 0.025, 0.0125};
   for (int i = 0; i < 4; ++i) {
-    const auto r = simulate(sys, steppers::rk4<Surge<>>{}, Surge<>::make_state(), 0.0, 4.0, dts[i], NullObserver{});
+    const auto r = simulate(sys, steppers::rk4<Surge<>>{}, Surge<>::make_state(), 0.0, 4.0, dts[i],
+                            NullObserver{});
     err[i] = std::abs(r.state(1) - surge_exact(5.0, 4.0));
   }
   for (int i = 0; i < 3; ++i) {
@@ -41,7 +42,8 @@ TEST_CASE("rk4's global error falls 16x when the step halves") {
   // Euler is first order: 2x.
   double e1[2];
   for (int i = 0; i < 2; ++i) {
-    const auto r = simulate(sys, steppers::euler<Surge<>>{}, Surge<>::make_state(), 0.0, 4.0, dts[2 + i] / 10, NullObserver{});
+    const auto r = simulate(sys, steppers::euler<Surge<>>{}, Surge<>::make_state(), 0.0, 4.0,
+                            dts[2 + i] / 10, NullObserver{});
     e1[i] = std::abs(r.state(1) - surge_exact(5.0, 4.0));
   }
   CHECK(e1[0] / e1[1] == Approx(2.0).epsilon(0.05));
@@ -94,7 +96,8 @@ TEST_CASE("observers see t0, every dt, and t1; adaptive runs land on the observa
   SurgeYaw<> m(kVehicle);
   auto sys = make_system(m, [](double) { return Vector4<double>(10, -5, 0, 0); });
   Trajectory<SurgeYaw<>> a, b;
-  const auto ra = simulate(sys, steppers::rk4<SurgeYaw<>>{}, SurgeYaw<>::make_state(), 0.0, 1.05, 0.1, std::ref(a));
+  const auto ra = simulate(sys, steppers::rk4<SurgeYaw<>>{}, SurgeYaw<>::make_state(), 0.0, 1.05,
+                           0.1, std::ref(a));
   CHECK(a.size() == 12);
   CHECK(a.times.back() == 1.05);
   CHECK(a.times[3] == Approx(0.3));
@@ -146,14 +149,15 @@ TEST_CASE("a non-finite state stops the run naming the time and the state; the C
 
 TEST_CASE("Euler attitude near theta = 90 deg stops with a clear error; the quaternion does not") {
   Vector6<double> eta = Vector6<double>::Zero(), nu = Vector6<double>::Zero();
-  eta(4) = 1.2;   // pitched 69 deg nose up ...
-  nu(4) = 1.0;    // ... and pitching up at 1 rad/s, without damping to stop it: a loop
+  eta(4) = 1.2;  // pitched 69 deg nose up ...
+  nu(4) = 1.0;   // ... and pitching up at 1 rad/s, without damping to stop it: a loop
   Damping<double> d;
   const auto v = kVehicle.with_damping(d);
   SixDof<> e(v);
   auto sys = make_system(e, Vector4<double>::Zero());
   try {
-    simulate(sys, steppers::rk4<SixDof<>>{}, SixDof<>::make_state(eta, nu), 0.0, 5.0, 1e-4, NullObserver{});
+    simulate(sys, steppers::rk4<SixDof<>>{}, SixDof<>::make_state(eta, nu), 0.0, 5.0, 1e-4,
+             NullObserver{});
     FAIL("expected a simulation_error");
   } catch (const simulation_error& err) {
     CHECK(std::string(err.what()).find("Euler attitude singular") != std::string::npos);
@@ -162,7 +166,8 @@ TEST_CASE("Euler attitude near theta = 90 deg stops with a clear error; the quat
   }
   SixDof<double, QuaternionAttitude> q(v);
   auto sq = make_system(q, Vector4<double>::Zero());
-  const auto r = simulate(sq, steppers::rk4<decltype(q)>{}, decltype(q)::make_state(eta, nu), 0.0, 5.0, 1e-3, NullObserver{});
+  const auto r = simulate(sq, steppers::rk4<decltype(q)>{}, decltype(q)::make_state(eta, nu), 0.0,
+                          5.0, 1e-3, NullObserver{});
   CHECK(r.state.segment<4>(3).norm() == Approx(1.0).epsilon(1e-12));
   // Angular momentum about the pitch axis is conserved without damping: q stays ~1 rad/s.
   CHECK(decltype(q)::velocity(r.state)(4) == Approx(1.0).epsilon(0.05));
@@ -171,12 +176,14 @@ TEST_CASE("Euler attitude near theta = 90 deg stops with a clear error; the quat
 TEST_CASE("bad arguments to simulate() are refused by name") {
   Surge<> m(kVehicle);
   auto sys = make_system(m, Vector4<double>::Zero());
-  CHECK_THROWS_WITH_AS(simulate(sys, steppers::rk4<Surge<>>{}, Surge<>::make_state(), 0.0, 1.0, 0.0, NullObserver{}),
-                       doctest::Contains("dt: must be positive"), invalid_parameter);
-  CHECK_THROWS_WITH_AS(simulate(sys, steppers::rk4<Surge<>>{}, Surge<>::make_state(), 1.0, 0.0, 0.1, NullObserver{}),
-                       doctest::Contains("t1: must not be before t0"), invalid_parameter);
-  CHECK_THROWS_WITH_AS(CsvObserver<Surge<>>("/nonexistent-dir/x.csv"), doctest::Contains("csv: cannot open"),
-                       invalid_parameter);
+  CHECK_THROWS_WITH_AS(
+      simulate(sys, steppers::rk4<Surge<>>{}, Surge<>::make_state(), 0.0, 1.0, 0.0, NullObserver{}),
+      doctest::Contains("dt: must be positive"), invalid_parameter);
+  CHECK_THROWS_WITH_AS(
+      simulate(sys, steppers::rk4<Surge<>>{}, Surge<>::make_state(), 1.0, 0.0, 0.1, NullObserver{}),
+      doctest::Contains("t1: must not be before t0"), invalid_parameter);
+  CHECK_THROWS_WITH_AS(CsvObserver<Surge<>>("/nonexistent-dir/x.csv"),
+                       doctest::Contains("csv: cannot open"), invalid_parameter);
 }
 
 TEST_CASE("an initial step for adaptive runs with a long observation interval saves rejections") {

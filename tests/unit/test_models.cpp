@@ -51,7 +51,8 @@ TEST_CASE("Surge and Heave against the closed-form tanh solution (Eq. 6, Eq. 9)"
   const double V = std::sqrt(F / Xuu);
   Surge<> surge(kVehicle);
   for (double T : {0.5, 2.0, 10.0, 40.0}) {
-    const auto x = run_rk4(surge, Vector4<double>(F / 2, F / 2, 0, 0), Surge<>::make_state(), T, 1e-3);
+    const auto x =
+        run_rk4(surge, Vector4<double>(F / 2, F / 2, 0, 0), Surge<>::make_state(), T, 1e-3);
     const double u_exact = V * std::tanh(T * Xuu * V / (kM + l11));
     const double x_exact = (kM + l11) / Xuu * std::log(std::cosh(T * Xuu * V / (kM + l11)));
     CAPTURE(T);
@@ -70,7 +71,8 @@ TEST_CASE("Surge and Heave against the closed-form tanh solution (Eq. 6, Eq. 9)"
   }
   CHECK(W == Approx(0.234).epsilon(1e-12));  // Fig. 12(d), ODE45
   // Reverse thrust: the odd extension u|u| gives the mirror image.
-  const auto xr = run_rk4(surge, Vector4<double>(-F / 2, -F / 2, 0, 0), Surge<>::make_state(), 40.0, 1e-2);
+  const auto xr =
+      run_rk4(surge, Vector4<double>(-F / 2, -F / 2, 0, 0), Surge<>::make_state(), 40.0, 1e-2);
   CHECK(xr(1) == Approx(-V).epsilon(1e-9));
 }
 
@@ -90,7 +92,8 @@ TEST_CASE("SurgeYaw is exactly the paper's Eq. 4") {
     // (m + lambda11) u_dot = -(X_uu u|u| + X_rr r^2) + F_L + F_R
     CHECK(dx(3) == Approx((-(d.X_uu * u * std::abs(u) + d.X_rr * r * r) + FL + FR) / (kM + l11)));
     // (I_z + lambda66) r_dot = -(N_r r + N_r|r| r|r|) + F_L L_L - F_R L_R
-    CHECK(dx(4) == Approx((-(d.N_r * r + d.N_r_absr * r * std::abs(r)) + FL * L - FR * L) / (Iz + l66)));
+    CHECK(dx(4) ==
+          Approx((-(d.N_r * r + d.N_r_absr * r * std::abs(r)) + FL * L - FR * L) / (Iz + l66)));
     CHECK(dx(0) == Approx(u * std::cos(psi)));
     CHECK(dx(1) == Approx(u * std::sin(psi)));
     CHECK(dx(2) == Approx(r));
@@ -100,11 +103,34 @@ TEST_CASE("SurgeYaw is exactly the paper's Eq. 4") {
 TEST_CASE("Planar is exactly the paper's Eq. 2-3 and Vertical its Eq. 7-8") {
   // A vehicle with every planar and vertical damping term set and a general diagonal M_A.
   Damping<double> d;
-  d.X_uu = 4.0; d.X_vv = 1.5; d.X_rr = 0.3; d.X_vr = -0.2;
-  d.Y_v = 0.8; d.Y_r = 0.4; d.Y_v_absv = 30; d.Y_r_absr = 0.7; d.Y_v_absr = 0.9;
-  d.N_v = 0.3; d.N_r = 0.2; d.N_v_absv = 0.5; d.N_r_absr = 0.7; d.N_v_absr = 0.1;
-  d.Z_w = 0.6; d.Z_absw = 0.2; d.Z_q = 0.3; d.Z_w_absw = 36; d.Z_ww = 0.4; d.Z_w_absq = 0.5; d.Z_q_absq = 0.6;
-  d.M_w = 0.2; d.M_absw = 0.1; d.M_q = 0.3; d.M_w_absw = 0.4; d.M_ww = 0.05; d.M_w_absq = 0.2; d.M_q_absq = 0.7;
+  d.X_uu = 4.0;
+  d.X_vv = 1.5;
+  d.X_rr = 0.3;
+  d.X_vr = -0.2;
+  d.Y_v = 0.8;
+  d.Y_r = 0.4;
+  d.Y_v_absv = 30;
+  d.Y_r_absr = 0.7;
+  d.Y_v_absr = 0.9;
+  d.N_v = 0.3;
+  d.N_r = 0.2;
+  d.N_v_absv = 0.5;
+  d.N_r_absr = 0.7;
+  d.N_v_absr = 0.1;
+  d.Z_w = 0.6;
+  d.Z_absw = 0.2;
+  d.Z_q = 0.3;
+  d.Z_w_absw = 36;
+  d.Z_ww = 0.4;
+  d.Z_w_absq = 0.5;
+  d.Z_q_absq = 0.6;
+  d.M_w = 0.2;
+  d.M_absw = 0.1;
+  d.M_q = 0.3;
+  d.M_w_absw = 0.4;
+  d.M_ww = 0.05;
+  d.M_w_absq = 0.2;
+  d.M_q_absq = 0.7;
   Vector6<double> lam;
   lam << 0.08, 5.39, 5.2, 0.01, 0.45, 0.46;
   const auto v = kVehicle.with_damping(d).with_added_mass(AddedMass<double>::diagonal(lam));
@@ -128,7 +154,8 @@ TEST_CASE("Planar is exactly the paper's Eq. 2-3 and Vertical its Eq. 7-8") {
       const double XI = -lam(0) * ud + lam(1) * vv * r;
       const double YI = -lam(1) * vd - lam(0) * u * r;
       const double NI = -lam(5) * rd + (lam(0) - lam(1)) * u * vv;
-      const double Xv = -(d.X_uu * u * std::abs(u) + d.X_vv * vv * vv + d.X_rr * r * r + d.X_vr * vv * r);
+      const double Xv =
+          -(d.X_uu * u * std::abs(u) + d.X_vv * vv * vv + d.X_rr * r * r + d.X_vr * vv * r);
       const double Yv = -(d.Y_v * vv + d.Y_r * r + d.Y_v_absv * vv * std::abs(vv) +
                           d.Y_r_absr * r * std::abs(r) + d.Y_v_absr * vv * std::abs(r));
       const double Nv = -(d.N_v * vv + d.N_r * r + d.N_v_absv * vv * std::abs(vv) +
@@ -150,10 +177,10 @@ TEST_CASE("Planar is exactly the paper's Eq. 2-3 and Vertical its Eq. 7-8") {
       const double MI = -lam(4) * qd + (lam(2) - lam(0)) * u * w;
       const double aw = std::abs(w), aq = std::abs(q);
       const double Xv = -(d.X_uu * u * std::abs(u));
-      const double Zv = -(d.Z_w * w + d.Z_absw * aw + d.Z_q * q + d.Z_w_absw * w * aw + d.Z_ww * w * w +
-                          d.Z_w_absq * w * aq + d.Z_q_absq * q * aq);
-      const double Mv = -(d.M_w * w + d.M_absw * aw + d.M_q * q + d.M_w_absw * w * aw + d.M_ww * w * w +
-                          d.M_w_absq * w * aq + d.M_q_absq * q * aq);
+      const double Zv = -(d.Z_w * w + d.Z_absw * aw + d.Z_q * q + d.Z_w_absw * w * aw +
+                          d.Z_ww * w * w + d.Z_w_absq * w * aq + d.Z_q_absq * q * aq);
+      const double Mv = -(d.M_w * w + d.M_absw * aw + d.M_q * q + d.M_w_absw * w * aw +
+                          d.M_ww * w * w + d.M_w_absq * w * aq + d.M_q_absq * q * aq);
       CHECK(m * (ud + q * w) == Approx(XI + Xv + FL + FR).epsilon(1e-9));
       CHECK(m * (wd - q * u) == Approx(ZI + Zv + FF + FB).epsilon(1e-9));
       CHECK(Iy * qd == Approx(MI + Mv - FF * Lv + FB * Lv).epsilon(1e-9));
@@ -211,9 +238,11 @@ TEST_CASE("SixDof restricted to a plane reproduces Planar and Vertical to round-
   }
 }
 
-TEST_CASE("Planar with the same inputs turns a different circle than SurgeYaw (physics, not a bug)") {
+TEST_CASE(
+    "Planar with the same inputs turns a different circle than SurgeYaw (physics, not a bug)") {
   Planar<> planar(kVehicle);
-  const auto x = run_rk4(planar, Vector4<double>(10, -5, 0, 0), Planar<>::make_state(), 120.0, 1e-2);
+  const auto x =
+      run_rk4(planar, Vector4<double>(10, -5, 0, 0), Planar<>::make_state(), 120.0, 1e-2);
   const double speed = std::hypot(x(3), x(4)), r = x(5);
   const double D = 2 * speed / std::abs(r);
   CHECK(std::abs(x(4)) > 0.01);  // a steady sideslip develops

@@ -15,7 +15,8 @@ TEST_CASE("Euler and quaternion six-DOF agree on a fully three-dimensional run")
   SixDof<> e(kVehicle);
   SixDof<double, QuaternionAttitude> q(kVehicle);
   auto ctrl = [](double t) {
-    return Vector4<double>(4 + std::sin(t), 1.0, 1.5 * std::cos(0.7 * t), -0.5 + 0.3 * std::sin(2 * t));
+    return Vector4<double>(4 + std::sin(t), 1.0, 1.5 * std::cos(0.7 * t),
+                           -0.5 + 0.3 * std::sin(2 * t));
   };
   Vector6<double> eta, nu;
   eta << 0, 0, 0, 0.2, -0.3, 0.5;
@@ -31,8 +32,8 @@ TEST_CASE("Euler and quaternion six-DOF agree on a fully three-dimensional run")
   CHECK(xq.segment<4>(3).norm() == Approx(1.0).epsilon(1e-12));
 }
 
-TEST_CASE_TEMPLATE("with thrust off and no current, kinetic energy never increases", Model,
-                   Surge<>, Heave<>, SurgeYaw<>, Planar<>, Vertical<>, SixDof<>,
+TEST_CASE_TEMPLATE("with thrust off and no current, kinetic energy never increases", Model, Surge<>,
+                   Heave<>, SurgeYaw<>, Planar<>, Vertical<>, SixDof<>,
                    SixDof<double, QuaternionAttitude>) {
   Model m(kVehicle);
   Vector6<double> eta, nu;
@@ -59,8 +60,9 @@ TEST_CASE("Munk moment destabilises straight swimming in the coupled Planar mode
   Planar<> m(kVehicle.with_damping(d));
   Vector6<double> nu = Vector6<double>::Zero();
   nu << 0.5, 0.01, 0, 0, 0, 0;
-  const auto x = run_rk4(m, Vector4<double>(0.3, 0.3, 0, 0), Planar<>::make_state(Vector6<double>::Zero(), nu), 5.0, 1e-3);
-  CHECK(x(5) < -0.01);   // nose swings to port, away from the starboard drift ...
+  const auto x = run_rk4(m, Vector4<double>(0.3, 0.3, 0, 0),
+                         Planar<>::make_state(Vector6<double>::Zero(), nu), 5.0, 1e-3);
+  CHECK(x(5) < -0.01);  // nose swings to port, away from the starboard drift ...
   CHECK(std::abs(x(2)) > 0.01);
 }
 
@@ -76,7 +78,8 @@ TEST_CASE("a body in a current drifts with it") {
       const auto x = run_rk4(m, Vector4<double>::Zero(), Surge<>::make_state(), T, 1e-2);
       CHECK(x(1) - c == Approx(-c / (1 + c * Xuu * T / (kM + l11))).epsilon(1e-9));
     }
-    const double cz = -0.1, Zww = kVehicle.damping().Z_w_absw, l33 = kVehicle.added_mass().lambda(3, 3);
+    const double cz = -0.1, Zww = kVehicle.damping().Z_w_absw,
+                 l33 = kVehicle.added_mass().lambda(3, 3);
     Heave<> h(kVehicle, Current<double>{Vector3<double>(0, 0, cz)});
     const auto z = run_rk4(h, Vector4<double>::Zero(), Heave<>::make_state(), 50.0, 1e-2);
     CHECK(z(1) - cz == Approx(-cz / (1 - cz * Zww * 50.0 / (kM + l33))).epsilon(1e-9));
@@ -116,7 +119,10 @@ TEST_CASE("the autodiff Jacobian of the derivative matches finite differences") 
   ModelAD::force_type fa;
   for (int i = 0; i < N; ++i) {
     AD s(z(i), N, i);
-    if (i < Model::state_size) xa(i) = s; else fa(i - Model::state_size) = s;
+    if (i < Model::state_size)
+      xa(i) = s;
+    else
+      fa(i - Model::state_size) = s;
   }
   ModelAD::state_type dxa;
   mad.derivative(xa, fa, dxa);
@@ -135,7 +141,8 @@ TEST_CASE("the autodiff Jacobian of the derivative matches finite differences") 
     zm(j) -= h;
     const Model::state_type col = (f(zp) - f(zm)) / (2 * h);
     for (int i = 0; i < Model::state_size; ++i)
-      max_err = std::max(max_err, std::abs(col(i) - dxa(i).derivatives()(j)) / (1 + std::abs(col(i))));
+      max_err =
+          std::max(max_err, std::abs(col(i) - dxa(i).derivatives()(j)) / (1 + std::abs(col(i))));
   }
   CHECK(max_err < 1e-7);
 }
@@ -147,8 +154,10 @@ TEST_CASE_TEMPLATE("models work in float and agree with double", Model, SurgeYaw
   ModelD md(kVehicle);
   auto sys = make_system(m, Vector4<float>(10.f, -5.f, 0.5f, 0.f));
   auto sysd = make_system(md, Vector4<double>(10, -5, 0.5, 0));
-  const auto res = simulate(sys, steppers::rk4<Model>{}, Model::make_state(), 0.0f, 20.0f, 0.01f, NullObserver{});
-  const auto resd = simulate(sysd, steppers::rk4<ModelD>{}, ModelD::make_state(), 0.0, 20.0, 0.01, NullObserver{});
+  const auto res = simulate(sys, steppers::rk4<Model>{}, Model::make_state(), 0.0f, 20.0f, 0.01f,
+                            NullObserver{});
+  const auto resd = simulate(sysd, steppers::rk4<ModelD>{}, ModelD::make_state(), 0.0, 20.0, 0.01,
+                             NullObserver{});
   const Vector6<float> nu = Model::velocity(res.state);
   const Vector6<double> nud = ModelD::velocity(resd.state);
   CHECK(nu(0) > 0.1f);

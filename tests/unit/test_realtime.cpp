@@ -42,8 +42,8 @@ struct Controller {
 TEST_CASE("TickStatistics: bins are contiguous and percentiles within the stated accuracy") {
   using H = TickStatistics<>;
   // Contiguity: every value maps to a bin whose [lower, lower + width) contains it.
-  for (std::uint64_t v : {0ull, 1ull, 63ull, 64ull, 65ull, 127ull, 128ull, 1000ull, 123456ull,
-                          (1ull << 37) - 1}) {
+  for (std::uint64_t v :
+       {0ull, 1ull, 63ull, 64ull, 65ull, 127ull, 128ull, 1000ull, 123456ull, (1ull << 37) - 1}) {
     const int b = H::bin_of(v);
     CHECK(double(v) >= H::bin_lower(b));
     CHECK(double(v) < H::bin_lower(b) + H::bin_width(b));
@@ -316,7 +316,8 @@ TEST_CASE("no heap allocation on the hot path: models, rk4, controlled dopri5, t
 
 // ---- The hand-written baseline of the benchmarks computes the same numbers. ------------------
 
-TEST_CASE("benchmark baseline agrees with the library (SurgeYaw and SixDof Euler, 1000 rk4 steps)") {
+TEST_CASE(
+    "benchmark baseline agrees with the library (SurgeYaw and SixDof Euler, 1000 rk4 steps)") {
   const auto v = presets::fang2021();
   const lumbricus_baseline::Params p = lumbricus_baseline::from_vehicle(v);
   const double f[4] = {kForces(0), kForces(1), kForces(2), kForces(3)};
@@ -376,8 +377,9 @@ TEST_CASE("the peers' SurgeYaw equations are the library's (v = 0: Coriolis vani
           CHECK(d(0) == doctest::Approx(u * std::cos(psi)).scale(1.0).epsilon(1e-15));
           CHECK(d(1) == doctest::Approx(u * std::sin(psi)).scale(1.0).epsilon(1e-15));
           CHECK(d(2) == r);
-          CHECK(d(3) ==
-                doctest::Approx((-X_uu * u * std::abs(u) + FL + FR) / m11).scale(1.0).epsilon(1e-14));
+          CHECK(
+              d(3) ==
+              doctest::Approx((-X_uu * u * std::abs(u) + FL + FR) / m11).scale(1.0).epsilon(1e-14));
           CHECK(d(4) == doctest::Approx((-N_rr * r * std::abs(r) + 0.0725 * (FL - FR)) / m66)
                             .scale(1.0)
                             .epsilon(1e-14));

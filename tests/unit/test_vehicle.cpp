@@ -39,7 +39,7 @@ TEST_CASE("Lamb's prolate-spheroid coefficients against the classical table") {
   struct Row {
     double ratio, k1, k2, kp;
   };
-  const Row table[] = {{1.0, 0.500, 0.500, 0.000}, {2.0, 0.210, 0.704, 0.240},
+  const Row table[] = {{1.0, 0.500, 0.500, 0.000},  {2.0, 0.210, 0.704, 0.240},
                        {3.99, 0.082, 0.860, 0.608}, {6.01, 0.045, 0.918, 0.764},
                        {8.01, 0.029, 0.945, 0.840}, {9.97, 0.021, 0.960, 0.883}};
   for (const Row& r : table) {
@@ -119,15 +119,14 @@ TEST_CASE("general Coriolis formula reproduces the paper's expanded inertial ter
   Vector6<double> lam;
   lam << 0.3, 2.1, 3.7, 0.05, 0.9, 1.3;
   const auto ma = AddedMass<double>::diagonal(lam);
-  const double l11 = lam(0), l22 = lam(1), l33 = lam(2), l44 = lam(3), l55 = lam(4),
-               l66 = lam(5);
+  const double l11 = lam(0), l22 = lam(1), l33 = lam(2), l44 = lam(3), l55 = lam(4), l66 = lam(5);
   for (int trial = 0; trial < 20; ++trial) {
     const Vector6<double> nu = random_vector(g, 2.0);
     const double u = nu(0), vv = nu(1), w = nu(2), p = nu(3), q = nu(4), r = nu(5);
-    const Vector6<double> load = -ma.coriolis(nu) * nu;  // the added-mass inertial load
-    CHECK(load(0) == Approx(-l33 * w * q + l22 * vv * r));                 // X_I
-    CHECK(load(1) == Approx(-l11 * u * r + l33 * w * p));                  // Y_I
-    CHECK(load(2) == Approx(l11 * u * q - l22 * vv * p));                  // Z_I
+    const Vector6<double> load = -ma.coriolis(nu) * nu;     // the added-mass inertial load
+    CHECK(load(0) == Approx(-l33 * w * q + l22 * vv * r));  // X_I
+    CHECK(load(1) == Approx(-l11 * u * r + l33 * w * p));   // Y_I
+    CHECK(load(2) == Approx(l11 * u * q - l22 * vv * p));   // Z_I
     CHECK(load(4) == Approx((l33 - l11) * u * w + (l66 - l44) * p * r));   // M_I
     CHECK(load(5) == Approx((l11 - l22) * u * vv + (l44 - l55) * p * q));  // N_I
     // Rigid body at the CG: m(u_dot - r v + q w) etc., i.e. C_RB nu = m (omega x v) ...
@@ -158,8 +157,8 @@ TEST_CASE("Coriolis matrices are skew-symmetric: nu^T C(nu) nu = 0 for any SPD m
 TEST_CASE("Munk moment of the slender body is destabilising") {
   const auto v = presets::fang2021<double>();
   Vector6<double> nu = Vector6<double>::Zero();
-  nu(0) = 1.0;   // forward
-  nu(1) = 0.1;   // drifting to starboard: velocity 5.7 deg right of the nose
+  nu(0) = 1.0;  // forward
+  nu(1) = 0.1;  // drifting to starboard: velocity 5.7 deg right of the nose
   const Vector6<double> load = -v.added_mass().coriolis(nu) * nu;
   const double l11 = v.added_mass().lambda(1, 1), l22 = v.added_mass().lambda(2, 2);
   CHECK(load(5) == Approx((l11 - l22) * 1.0 * 0.1));
@@ -178,9 +177,18 @@ TEST_CASE("damping power is non-negative and the odd extension damps reverse mot
   }
   Damping<double> r;
   std::uniform_real_distribution<double> pos(0, 5);
-  r.X_u = pos(g); r.X_uu = pos(g); r.Y_v = pos(g); r.Y_v_absv = pos(g); r.Z_w = pos(g);
-  r.Z_w_absw = pos(g); r.K_p = pos(g); r.K_p_absp = pos(g); r.M_q = pos(g); r.M_q_absq = pos(g);
-  r.N_r = pos(g); r.N_r_absr = pos(g);
+  r.X_u = pos(g);
+  r.X_uu = pos(g);
+  r.Y_v = pos(g);
+  r.Y_v_absv = pos(g);
+  r.Z_w = pos(g);
+  r.Z_w_absw = pos(g);
+  r.K_p = pos(g);
+  r.K_p_absp = pos(g);
+  r.M_q = pos(g);
+  r.M_q_absq = pos(g);
+  r.N_r = pos(g);
+  r.N_r_absr = pos(g);
   for (int trial = 0; trial < 200; ++trial) {
     const Vector6<double> nu = random_vector(g, 3.0);
     CHECK(nu.dot(r.force(nu)) >= 0.0);
@@ -199,14 +207,27 @@ TEST_CASE("damping power is non-negative and the odd extension damps reverse mot
     int row;
     double value;
   };
-  const Term terms[] = {
-      {"X_vv", 0, v * v},      {"X_rr", 0, rr * rr},        {"X_vr", 0, v * rr},
-      {"Y_r", 1, rr},          {"Y_r|r|", 1, rr * std::abs(rr)}, {"Y_v|r|", 1, v * std::abs(rr)},
-      {"Z_|w|", 2, std::abs(w)}, {"Z_q", 2, q},             {"Z_ww", 2, w * w},
-      {"Z_w|q|", 2, w * std::abs(q)}, {"Z_q|q|", 2, q * std::abs(q)}, {"K_p|p|", 3, p * std::abs(p)},
-      {"M_w", 4, w},           {"M_|w|", 4, std::abs(w)},   {"M_w|w|", 4, w * std::abs(w)},
-      {"M_ww", 4, w * w},      {"M_w|q|", 4, w * std::abs(q)}, {"N_v", 5, v},
-      {"N_v|v|", 5, v * std::abs(v)}, {"N_v|r|", 5, v * std::abs(rr)}, {"X_u", 0, u}};
+  const Term terms[] = {{"X_vv", 0, v * v},
+                        {"X_rr", 0, rr * rr},
+                        {"X_vr", 0, v * rr},
+                        {"Y_r", 1, rr},
+                        {"Y_r|r|", 1, rr * std::abs(rr)},
+                        {"Y_v|r|", 1, v * std::abs(rr)},
+                        {"Z_|w|", 2, std::abs(w)},
+                        {"Z_q", 2, q},
+                        {"Z_ww", 2, w * w},
+                        {"Z_w|q|", 2, w * std::abs(q)},
+                        {"Z_q|q|", 2, q * std::abs(q)},
+                        {"K_p|p|", 3, p * std::abs(p)},
+                        {"M_w", 4, w},
+                        {"M_|w|", 4, std::abs(w)},
+                        {"M_w|w|", 4, w * std::abs(w)},
+                        {"M_ww", 4, w * w},
+                        {"M_w|q|", 4, w * std::abs(q)},
+                        {"N_v", 5, v},
+                        {"N_v|v|", 5, v * std::abs(v)},
+                        {"N_v|r|", 5, v * std::abs(rr)},
+                        {"X_u", 0, u}};
   for (const Term& t : terms) {
     CAPTURE(t.name);
     Damping<double> one;
@@ -323,17 +344,24 @@ TEST_CASE("validation names the parameter and the rule") {
   Matrix3<double> asym = I;
   asym(0, 1) = 0.3;
   CHECK(error_of([&] { RigidBody<double>(1.0, asym); }).find("inertia: must be symmetric") == 0);
-  CHECK(error_of([&] { RigidBody<double>::principal(1.0, 1.0, 1.0, 5.0); })
-            .find("triangle inequality") != std::string::npos);
+  CHECK(error_of([&] {
+          RigidBody<double>::principal(1.0, 1.0, 1.0, 5.0);
+        }).find("triangle inequality") != std::string::npos);
   Matrix6<double> Ma = Matrix6<double>::Identity();
   Ma(2, 2) = -0.5;
-  CHECK(error_of([&] { AddedMass<double>{Ma}; }).find("added_mass: must be symmetric positive") == 0);
-  CHECK(error_of([&] { lamb_coefficients(0.05, 0.1); }).find("a: semi-major axis must satisfy a >= b") == 0);
+  CHECK(error_of([&] { AddedMass<double>{Ma}; }).find("added_mass: must be symmetric positive") ==
+        0);
+  CHECK(error_of([&] {
+          lamb_coefficients(0.05, 0.1);
+        }).find("a: semi-major axis must satisfy a >= b") == 0);
   CHECK(error_of([&] { lamb_coefficients(0.1, 0.0); }).find("b: must be positive") == 0);
   Damping<double> d;
   CHECK(error_of([&] { d.set("N_r|r|", -1.0); }).find("N_r|r|: must be non-negative") == 0);
-  CHECK(error_of([&] { d.set("X_bogus", 1.0); }).find("X_bogus: is not a damping coefficient") == 0);
-  CHECK(error_of([&] { d.set("Y_r", std::numeric_limits<double>::infinity()); }).find("Y_r: must be finite") == 0);
+  CHECK(error_of([&] { d.set("X_bogus", 1.0); }).find("X_bogus: is not a damping coefficient") ==
+        0);
+  CHECK(error_of([&] {
+          d.set("Y_r", std::numeric_limits<double>::infinity());
+        }).find("Y_r: must be finite") == 0);
   CHECK_NOTHROW(d.set("Y_r", -2.0));  // cross terms have no sign rule
   CHECK(error_of([&] {
           (void)presets::fang2021_propellers<double>().at(1.5);
@@ -344,10 +372,12 @@ TEST_CASE("validation names the parameter and the rule") {
   const auto v = presets::fang2021<double>();
   CHECK(error_of([&] { (void)v.with_restoring(g); }).find("weight: must be non-negative") == 0);
   CHECK(error_of([&] {
-          ThrusterArray<double, 1>({Thruster<double>{Vector3<double>::Zero(), Vector3<double>::Zero()}});
+          ThrusterArray<double, 1>(
+              {Thruster<double>{Vector3<double>::Zero(), Vector3<double>::Zero()}});
         }).find("thruster[0].direction: must be a non-zero vector") == 0);
-  CHECK(error_of([&] { Current<double>{Vector3<double>(std::nan(""), 0, 0)}.validate(); })
-            .find("current: must be finite") == 0);
+  CHECK(error_of([&] {
+          Current<double>{Vector3<double>(std::nan(""), 0, 0)}.validate();
+        }).find("current: must be finite") == 0);
 }
 
 TEST_CASE("rigid body with a CG offset: M_RB blocks and the parallel-axis theorem") {
@@ -355,8 +385,8 @@ TEST_CASE("rigid body with a CG offset: M_RB blocks and the parallel-axis theore
   const auto rb = RigidBody<double>::principal(2.0, 0.1, 0.2, 0.25, rg);
   const Matrix6<double>& M = rb.mass_matrix();
   CHECK((M - M.transpose()).norm() < 1e-15);
-  CHECK(M(0, 4) == Approx(2.0 * 0.05));   // m z_g in the X row, q column
-  CHECK(M(2, 4) == Approx(-2.0 * 0.1));   // -m x_g
+  CHECK(M(0, 4) == Approx(2.0 * 0.05));                             // m z_g in the X row, q column
+  CHECK(M(2, 4) == Approx(-2.0 * 0.1));                             // -m x_g
   CHECK(M(4, 4) == Approx(0.2 + 2.0 * (0.1 * 0.1 + 0.05 * 0.05)));  // I_y about the origin
   CHECK(M(5, 5) == Approx(0.25 + 2.0 * 0.1 * 0.1));
   // Rigid-body Coriolis with offset still skew-symmetric.

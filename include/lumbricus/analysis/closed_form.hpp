@@ -62,8 +62,7 @@ namespace lumbricus::analysis {
 /// @param d damping (N_r, N_r|r| used); @param N_T yaw moment F_L L_L - F_R L_R [N m]
 /// @return std::nullopt when N_T != 0 and N_r = N_r|r| = 0
 /// @note Eq. (4) of the paper.
-[[nodiscard]] inline std::optional<double> yaw_steady_rate(const Damping<double>& d,
-                                                           double N_T) {
+[[nodiscard]] inline std::optional<double> yaw_steady_rate(const Damping<double>& d, double N_T) {
   return one_dof_steady_velocity(d.N_r, d.N_r_absr, d.N_r, d.N_r_absr, N_T);
 }
 
@@ -75,8 +74,8 @@ namespace lumbricus::analysis {
 /// @param d damping; @param X_T = F_L + F_R [N]; @param N_T = F_L L_L - F_R L_R [N m]
 /// @return [u, r], or std::nullopt when one of the rows has no steady state
 /// @note Eq. (4) of the paper.
-[[nodiscard]] inline std::optional<Eigen::Vector2d> surge_yaw_steady_state(
-    const Damping<double>& d, double X_T, double N_T) {
+[[nodiscard]] inline std::optional<Eigen::Vector2d> surge_yaw_steady_state(const Damping<double>& d,
+                                                                           double X_T, double N_T) {
   const std::optional<double> r = yaw_steady_rate(d, N_T);
   if (!r) return std::nullopt;
   const std::optional<double> u = surge_steady_speed(d, X_T - d.X_rr * (*r) * (*r));

@@ -30,8 +30,8 @@ struct SteadyTrialN {
       Eigen::Matrix<double, NumThrusters, 1>::Zero();  ///< propeller forces [N]
   Vector6<double> nu = Vector6<double>::Zero();  ///< measured steady body velocity [m/s, rad/s]
   std::array<bool, 6> equations{};  ///< DOF equations (u v w p q r) this trial contributes
-  double weight = 1.0;  ///< weight of the trial's equations (> 0) [1/N or 1/(N m)]
-  std::string label;    ///< name in reports
+  double weight = 1.0;              ///< weight of the trial's equations (> 0) [1/N or 1/(N m)]
+  std::string label;                ///< name in reports
 };
 /// @brief A trial of the paper's four-propeller robot.
 using SteadyTrial = SteadyTrialN<4>;
@@ -39,7 +39,8 @@ using SteadyTrial = SteadyTrialN<4>;
 /// @brief A straight forward run: F_L = F_R = X_T / 2, steady surge u; informs the X equation.
 /// @param X_T coupled force F_L + F_R [N]; @param u steady speed [m/s]
 /// @note Fig. 12(c) of the paper (0.6 N -> 0.374 m/s with ODE45).
-[[nodiscard]] inline SteadyTrial forward_trial(double X_T, double u, std::string label = "forward") {
+[[nodiscard]] inline SteadyTrial forward_trial(double X_T, double u,
+                                               std::string label = "forward") {
   SteadyTrial t;
   t.forces << X_T / 2, X_T / 2, 0, 0;
   t.nu(0) = u;
@@ -51,7 +52,8 @@ using SteadyTrial = SteadyTrialN<4>;
 /// @brief A straight sinking run: F_F = F_B = Z_T / 2, steady heave w (z down); informs the Z
 /// equation. @param Z_T coupled force F_F + F_B [N]; @param w steady speed [m/s]
 /// @note Fig. 12(d) of the paper (2 N -> 0.234 m/s with ODE45).
-[[nodiscard]] inline SteadyTrial sinking_trial(double Z_T, double w, std::string label = "sinking") {
+[[nodiscard]] inline SteadyTrial sinking_trial(double Z_T, double w,
+                                               std::string label = "sinking") {
   SteadyTrial t;
   t.forces << 0, 0, Z_T / 2, Z_T / 2;
   t.nu(2) = w;
@@ -82,9 +84,8 @@ using SteadyTrial = SteadyTrialN<4>;
 /// @param F_L, F_R propeller forces [N]; @param speed V [m/s]; @param diameter D > 0 [m]
 /// @param use_surge also use the X equation (its X_T = F_L + F_R against u)
 /// @note Fig. 12(a)/(b) of the paper (F_L = 10 N, F_R = -5 N -> 1.079 m/s, 1.733 m, ODE45).
-[[nodiscard]] inline SteadyTrial circle_trial(double F_L, double F_R, double speed,
-                                              double diameter, bool use_surge = true,
-                                              std::string label = "circle") {
+[[nodiscard]] inline SteadyTrial circle_trial(double F_L, double F_R, double speed, double diameter,
+                                              bool use_surge = true, std::string label = "circle") {
   lumbricus::detail::require_positive(diameter, "diameter");
   const double r = std::copysign(2.0 * speed / diameter, F_L - F_R);
   return circle_trial_rate(F_L, F_R, speed, r, use_surge, std::move(label));
@@ -120,22 +121,23 @@ struct IdentificationOptions {
 /// does not determine them.
 struct IdentificationResult {
   IdentificationStatus status = IdentificationStatus::ok;  ///< outcome
-  std::string message;              ///< the reason when not ok; empty when ok
-  std::vector<std::string> names;   ///< fitted coefficients, paper names
-  Eigen::VectorXd values;           ///< their fitted values (empty when not ok)
-  Eigen::VectorXd standard_errors;  ///< sqrt(diag(s^2 (A^T A)^-1)), s^2 = |r|^2 / dof (0 when dof = 0)
-  Damping<double> damping;          ///< the prior damping with the fitted values in place
-  Eigen::MatrixXd design;           ///< weighted design matrix A (rows: equations)
-  Eigen::VectorXd rhs;              ///< weighted right-hand side b [N or N m, times weight]
-  Eigen::VectorXd residuals;        ///< A x - b per equation (weighted units)
-  Eigen::VectorXd relative_residuals;  ///< residual / |b| per equation (0 where b = 0)
+  std::string message;             ///< the reason when not ok; empty when ok
+  std::vector<std::string> names;  ///< fitted coefficients, paper names
+  Eigen::VectorXd values;          ///< their fitted values (empty when not ok)
+  Eigen::VectorXd
+      standard_errors;        ///< sqrt(diag(s^2 (A^T A)^-1)), s^2 = |r|^2 / dof (0 when dof = 0)
+  Damping<double> damping;    ///< the prior damping with the fitted values in place
+  Eigen::MatrixXd design;     ///< weighted design matrix A (rows: equations)
+  Eigen::VectorXd rhs;        ///< weighted right-hand side b [N or N m, times weight]
+  Eigen::VectorXd residuals;  ///< A x - b per equation (weighted units)
+  Eigen::VectorXd relative_residuals;        ///< residual / |b| per equation (0 where b = 0)
   std::vector<std::string> equation_labels;  ///< "label: X" per row
-  double rms_residual = 0;          ///< sqrt(mean(residuals^2))
-  double condition_number = 0;      ///< sigma_max / sigma_min of A (unit-dependent)
+  double rms_residual = 0;                   ///< sqrt(mean(residuals^2))
+  double condition_number = 0;               ///< sigma_max / sigma_min of A (unit-dependent)
   double scaled_condition_number = 0;  ///< the same for A with unit-norm columns (identifiability)
-  int rank = 0;                     ///< numerical rank of the scaled design matrix
-  int degrees_of_freedom = 0;       ///< equations - coefficients
-  bool physical = true;             ///< every fitted direct coefficient >= 0 (Damping sign rule)
+  int rank = 0;                        ///< numerical rank of the scaled design matrix
+  int degrees_of_freedom = 0;          ///< equations - coefficients
+  bool physical = true;                ///< every fitted direct coefficient >= 0 (Damping sign rule)
 
   /// @brief True when the coefficients were determined.
   [[nodiscard]] bool ok() const { return status == IdentificationStatus::ok; }
@@ -196,7 +198,9 @@ template <class Model, int NumThrusters>
     double DampingT::*m = nullptr;
     for (const auto& e : DampingT::table())
       if (e.name == name) m = e.member;
-    if (!m) throw invalid_parameter("coefficients", "'" + raw + "' is not a damping coefficient of Eq. (3)/(8)");
+    if (!m)
+      throw invalid_parameter("coefficients",
+                              "'" + raw + "' is not a damping coefficient of Eq. (3)/(8)");
     for (const std::string& other : names)
       if (other == name) throw invalid_parameter("coefficients", "'" + raw + "' is named twice");
     members.push_back(m);
@@ -239,9 +243,10 @@ template <class Model, int NumThrusters>
       if (!tr.equations[static_cast<std::size_t>(k)]) continue;
       any = true;
       if (!Model::dofs::has(static_cast<Dof>(k)))
-        throw invalid_parameter(where + ".equations",
-                                std::string("uses the ") + detail::load_name(k) +
-                                    " equation but the model has no DOF " + detail::velocity_name(k));
+        throw invalid_parameter(where + ".equations", std::string("uses the ") +
+                                                          detail::load_name(k) +
+                                                          " equation but the model has no DOF " +
+                                                          detail::velocity_name(k));
       int i = 0;
       while (Model::dofs::index[static_cast<std::size_t>(i)] != k) ++i;
       Eigen::RowVectorXd row(nc);
@@ -276,7 +281,8 @@ template <class Model, int NumThrusters>
   Eigen::VectorXd col_norm = res.design.colwise().norm().transpose();
   std::string unused;
   for (Eigen::Index c = 0; c < nc; ++c)
-    if (!(col_norm(c) > 0.0)) unused += (unused.empty() ? "" : ", ") + names[static_cast<std::size_t>(c)];
+    if (!(col_norm(c) > 0.0))
+      unused += (unused.empty() ? "" : ", ") + names[static_cast<std::size_t>(c)];
   if (!unused.empty())
     return refuse(IdentificationStatus::rank_deficient,
                   "not determined: " + unused +
@@ -292,7 +298,8 @@ template <class Model, int NumThrusters>
   const Eigen::VectorXd sv_s = svd_s.singularValues();
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd_raw(res.design);
   const Eigen::VectorXd sv = svd_raw.singularValues();
-  res.condition_number = sv(nc - 1) > 0 ? sv(0) / sv(nc - 1) : std::numeric_limits<double>::infinity();
+  res.condition_number =
+      sv(nc - 1) > 0 ? sv(0) / sv(nc - 1) : std::numeric_limits<double>::infinity();
   res.scaled_condition_number =
       sv_s(nc - 1) > 0 ? sv_s(0) / sv_s(nc - 1) : std::numeric_limits<double>::infinity();
   res.rank = 0;
@@ -303,7 +310,8 @@ template <class Model, int NumThrusters>
     const Eigen::VectorXd null = svd_s.matrixV().col(nc - 1);
     std::string combo;
     for (Eigen::Index c = 0; c < nc; ++c)
-      if (std::abs(null(c)) > 1e-3) combo += (combo.empty() ? "" : ", ") + names[static_cast<std::size_t>(c)];
+      if (std::abs(null(c)) > 1e-3)
+        combo += (combo.empty() ? "" : ", ") + names[static_cast<std::size_t>(c)];
     return refuse(IdentificationStatus::rank_deficient,
                   "rank deficient: the trials do not separate " + combo + " (rank " +
                       std::to_string(res.rank) + " < " + std::to_string(nc) +
@@ -328,7 +336,8 @@ template <class Model, int NumThrusters>
       res.standard_errors(c) = std::sqrt(s2 * var) / col_norm(c);
     }
   }
-  for (Eigen::Index c = 0; c < nc; ++c) res.damping.*members[static_cast<std::size_t>(c)] = res.values(c);
+  for (Eigen::Index c = 0; c < nc; ++c)
+    res.damping.*members[static_cast<std::size_t>(c)] = res.values(c);
   for (const auto& e : DampingT::table())
     if (e.direct && res.damping.*(e.member) < 0.0) res.physical = false;
   return res;

@@ -99,8 +99,8 @@ template <class HorizontalModel, class VerticalModel>
 
 /// @brief One cell of the Fig. 13(b)/(c) maps.
 struct TurningMapCell {
-  double F_L = 0;  ///< left propeller force [N]
-  double F_R = 0;  ///< right propeller force [N]
+  double F_L = 0;                                 ///< left propeller force [N]
+  double F_R = 0;                                 ///< right propeller force [N]
   TrimStatus status = TrimStatus::not_converged;  ///< trim outcome of the cell
   double u = 0, v = 0, r = 0;  ///< steady surge [m/s], sway [m/s], yaw rate [rad/s]
   TurningState turning;        ///< speed, diameter, log10 diameter, category, direction
@@ -111,8 +111,8 @@ struct TurningMapCell {
 ///
 /// Cell (iL, iR) is cells[iR * F_L.size() + iL] (F_L varies fastest).
 struct TurningMap {
-  std::vector<double> F_L;  ///< grid of left forces [N]
-  std::vector<double> F_R;  ///< grid of right forces [N]
+  std::vector<double> F_L;            ///< grid of left forces [N]
+  std::vector<double> F_R;            ///< grid of right forces [N]
   std::vector<TurningMapCell> cells;  ///< F_L.size() * F_R.size() cells
 
   /// @brief The cell at F_L[iL], F_R[iR]. @throws invalid_parameter when out of range
@@ -135,8 +135,8 @@ struct TurningMap {
     if (!os) throw invalid_parameter("path", "cannot be opened for writing: " + path);
     os << "F_L,F_R,status,u,v,r,speed,diameter,log10_diameter,category,direction,stability\n";
     for (const TurningMapCell& c : cells) {
-      os << num(c.F_L) << ',' << num(c.F_R) << ',' << to_string(c.status) << ',' << num(c.u)
-         << ',' << num(c.v) << ',' << num(c.r) << ',' << num(c.turning.speed) << ','
+      os << num(c.F_L) << ',' << num(c.F_R) << ',' << to_string(c.status) << ',' << num(c.u) << ','
+         << num(c.v) << ',' << num(c.r) << ',' << num(c.turning.speed) << ','
          << num(c.turning.diameter) << ',' << num(c.turning.log10_diameter) << ','
          << to_string(c.turning.category) << ',' << to_string(c.turning.direction) << ','
          << to_string(c.stability) << '\n';

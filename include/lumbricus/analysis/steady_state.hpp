@@ -74,8 +74,7 @@ struct TurningState {
 /// @param zero_speed speeds V <= zero_speed count as zero [m/s]
 /// @param zero_rate yaw rates |r| <= zero_rate count as zero [rad/s]
 /// @note Fig. 13(b)/(c) of the paper; the circle of Fig. 12(a)/(b).
-[[nodiscard]] inline TurningState turning_state(const Vector6<double>& nu,
-                                                double zero_speed = 1e-9,
+[[nodiscard]] inline TurningState turning_state(const Vector6<double>& nu, double zero_speed = 1e-9,
                                                 double zero_rate = 1e-9) {
   TurningState t;
   t.speed = std::hypot(nu(0), nu(1));
@@ -146,14 +145,14 @@ struct TrimResult {
   Vector6<double> nu = Vector6<double>::Zero();    ///< full body velocity [u v w p q r]
   typename Model::state_type state;  ///< model state: reference pose + steady velocities
   velocity_type residual = velocity_type::Zero();  ///< nu_a_dot at the solution [m/s^2, rad/s^2]
-  double residual_norm = 0;       ///< |residual|_inf
-  double tolerance = 0;           ///< the absolute residual tolerance used
-  int iterations = 0;             ///< Newton iterations (all starts together)
+  double residual_norm = 0;                        ///< |residual|_inf
+  double tolerance = 0;                            ///< the absolute residual tolerance used
+  int iterations = 0;                              ///< Newton iterations (all starts together)
   jacobian_type jacobian = jacobian_type::Zero();  ///< velocity Jacobian at the solution [1/s]
   Eigen::Matrix<std::complex<double>, n, 1> eigenvalues =
       Eigen::Matrix<std::complex<double>, n, 1>::Zero();  ///< of the Jacobian [1/s]
-  Stability stability = Stability::unknown;  ///< from the eigenvalues
-  TurningState turning;  ///< horizontal turning circle (models with a yaw DOF)
+  Stability stability = Stability::unknown;               ///< from the eigenvalues
+  TurningState turning;          ///< horizontal turning circle (models with a yaw DOF)
   bool pose_independent = true;  ///< velocity equations independent of the pose (g = 0, no current)
 
   /// @brief True for a usable steady state.
@@ -233,7 +232,7 @@ inline std::array<double, 4> direct_damping(const Damping<double>& d, int k) {
 /// Evaluates the active velocity equations nu_a_dot = f(nu_a) at a fixed pose, in double.
 template <class Model>
 class VelocityEquations {
-public:
+ public:
   static constexpr int n = Model::velocity_size;
   using S = typename Model::scalar_type;
   using Vec = Eigen::Matrix<double, n, 1>;
@@ -281,7 +280,7 @@ public:
   const Model& model() const { return model_; }
   const typename Model::force_type& force() const { return f_; }
 
-private:
+ private:
   void set(const Vec& nu_a) const {
     for (int i = 0; i < n; ++i) x_(Model::pose_size + i) = S(nu_a(i));
   }
@@ -323,8 +322,8 @@ bool solve_small(const Mat& A, const Vec& b, Vec& x) {
 
 /// Newton with an Armijo line search on 0.5 |F|^2 and a Levenberg-Marquardt fallback.
 template <class Eq, class Vec>
-bool newton_solve(const Eq& F, Vec& x, Vec& Fx, double tol, double h, int max_it,
-                  double div_limit, SolveStats& st) {
+bool newton_solve(const Eq& F, Vec& x, Vec& Fx, double tol, double h, int max_it, double div_limit,
+                  SolveStats& st) {
   constexpr int n = Vec::RowsAtCompileTime;
   using Mat = Eigen::Matrix<double, n, n>;
   auto merit = [](const Vec& r) { return 0.5 * r.squaredNorm(); };
@@ -437,7 +436,7 @@ Stability classify(const Mat& J, CVec& eig, double margin_rel) {
   const double rho = eig.cwiseAbs().maxCoeff();
   const double margin = margin_rel * std::max(1.0, rho);
   const double max_re = eig.real().maxCoeff();
-  return max_re < -margin ? Stability::stable
+  return max_re < -margin  ? Stability::stable
          : max_re > margin ? Stability::unstable
                            : Stability::marginal;
 }
@@ -452,13 +451,14 @@ Stability classify(const Mat& J, CVec& eig, double margin_rel) {
 /// @return the active velocities [m/s, rad/s] in the model's DOF order
 template <class Model>
 [[nodiscard]] Eigen::Matrix<double, Model::velocity_size, 1> decoupled_guess(
-    const Model& model, const typename Model::force_type& f, const Vector6<double>& eta =
-                                                                  Vector6<double>::Zero()) {
+    const Model& model, const typename Model::force_type& f,
+    const Vector6<double>& eta = Vector6<double>::Zero()) {
   using S = typename Model::scalar_type;
   constexpr int n = Model::velocity_size;
   const auto x = Model::make_state(eta.cast<S>());
   const Matrix3<S> R = Model::rotation(x);
-  const Vector6<S> tau_s = model.vehicle().thrusters().load(f) - model.vehicle().restoring().vector(R);
+  const Vector6<S> tau_s =
+      model.vehicle().thrusters().load(f) - model.vehicle().restoring().vector(R);
   const Vector6<S> nu_c = model.current().body(R);
   const Damping<double> d = model.vehicle().damping().template cast<double>();
   Eigen::Matrix<double, n, 1> g;
@@ -588,7 +588,8 @@ template <class Model>
     }
     if (found && newton_ok)
       note = "Newton from the closed-form guess found an unstable steady state (nu_a = [" +
-             detail::fmt_vec(newton_x) + "]); the stable one reached by the transient is "
+             detail::fmt_vec(newton_x) +
+             "]); the stable one reached by the transient is "
              "reported";
     if (!found) {
       // No stable one: report the end of the transient (the state a run from the guess
@@ -596,8 +597,10 @@ template <class Model>
       x = ptc_any ? ptc_x : newton_x;
       Fx = ptc_any ? ptc_F : newton_F;
       ok = ptc_any || newton_ok;
-      if (ok) note = "unstable steady state: the robot does not settle here, and no stable one "
-                     "was reached from the closed-form guess or from rest";
+      if (ok)
+        note =
+            "unstable steady state: the robot does not settle here, and no stable one "
+            "was reached from the closed-form guess or from rest";
     }
   }
   const bool diverged = stats.diverged;
@@ -636,22 +639,22 @@ template <class Model>
         const int k = Model::dofs::index[static_cast<std::size_t>(i)];
         if (!why.empty()) why += "; ";
         why += std::string("DOF ") + detail::velocity_name(k) + ": a net load (" +
-               detail::load_name(k) + " row, " + detail::velocity_name(k) + "_dot = " +
-               detail::fmt(F0(i)) +
+               detail::load_name(k) + " row, " + detail::velocity_name(k) +
+               "_dot = " + detail::fmt(F0(i)) +
                ") that no damping or coupling opposes, at any velocity: it accelerates without "
                "bound";
       }
     }
     if (!why.empty()) return finish_failure(TrimStatus::no_steady_state, "no steady state: " + why);
     if (diverged)
-      return finish_failure(TrimStatus::not_converged,
-                            "Newton iterates diverged beyond |nu| = " +
-                                detail::fmt(options.divergence_limit) +
-                                ": probably no steady state within reach");
-    return finish_failure(TrimStatus::not_converged,
-                          "Newton stalled after " + std::to_string(res.iterations) +
-                              " iterations with |nu_dot| = " + detail::fmt(Fx.cwiseAbs().maxCoeff()) +
-                              " > tolerance " + detail::fmt(tol));
+      return finish_failure(
+          TrimStatus::not_converged,
+          "Newton iterates diverged beyond |nu| = " + detail::fmt(options.divergence_limit) +
+              ": probably no steady state within reach");
+    return finish_failure(
+        TrimStatus::not_converged,
+        "Newton stalled after " + std::to_string(res.iterations) + " iterations with |nu_dot| = " +
+            detail::fmt(Fx.cwiseAbs().maxCoeff()) + " > tolerance " + detail::fmt(tol));
   }
 
   res.status = TrimStatus::converged;
@@ -671,8 +674,9 @@ template <class Model>
     // of nu_dot along the pose rate: d(nu_dot)/dt [1/s * acceleration].
     typename Model::state_type dx;
     model.derivative(res.state, f, dx);
-    const double pr = std::max(1.0, lumbricus::detail::value_of(
-                                        dx.template head<Model::pose_size>().cwiseAbs().maxCoeff()));
+    const double pr = std::max(
+        1.0,
+        lumbricus::detail::value_of(dx.template head<Model::pose_size>().cwiseAbs().maxCoeff()));
     const double ds = h_newton / pr;
     const Vec rate = (F.shifted(x, dx, ds) - F.shifted(x, dx, -ds)) / (2.0 * ds);
     if (rate.cwiseAbs().maxCoeff() > 1e-7 * scale) {
@@ -699,10 +703,12 @@ template <class Model>
     return out;
   }
   out.push_back(std::string("steady state: ") + to_string(r.status) + " after " +
-                std::to_string(r.iterations) + " iterations, |nu_dot| = " +
-                fmt(r.residual_norm, 3));
-  if (r.status == TrimStatus::not_stationary) out.push_back("warning: " + r.message);
-  else if (!r.message.empty()) out.push_back("note: " + r.message);
+                std::to_string(r.iterations) +
+                " iterations, |nu_dot| = " + fmt(r.residual_norm, 3));
+  if (r.status == TrimStatus::not_stationary)
+    out.push_back("warning: " + r.message);
+  else if (!r.message.empty())
+    out.push_back("note: " + r.message);
   out.push_back("u = " + fmt(r.nu(0), digits) + " m/s, v = " + fmt(r.nu(1), digits) +
                 " m/s, w = " + fmt(r.nu(2), digits) + " m/s");
   out.push_back("p = " + fmt(r.nu(3), digits) + " rad/s, q = " + fmt(r.nu(4), digits) +
@@ -721,8 +727,8 @@ template <class Model>
       break;
     case TurnCategory::circle:
       out.push_back("turning: circle to the " + std::string(to_string(t.direction)) +
-                    ", diameter = " + fmt(t.diameter, digits) + " m, tangential speed = " +
-                    fmt(t.speed, digits) + " m/s");
+                    ", diameter = " + fmt(t.diameter, digits) +
+                    " m, tangential speed = " + fmt(t.speed, digits) + " m/s");
       break;
   }
   std::string ev;

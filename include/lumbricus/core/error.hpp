@@ -15,7 +15,7 @@ namespace lumbricus {
 
 /// @brief A parameter broke a rule; what() reads "<parameter>: <rule> (got <value>)".
 class invalid_parameter : public std::invalid_argument {
-public:
+ public:
   /// @param parameter name of the offending parameter, as in the paper or the API (e.g. "mass")
   /// @param rule the rule it broke, phrased as the requirement (e.g. "must be positive")
   invalid_parameter(std::string_view parameter, std::string_view rule)
@@ -24,22 +24,21 @@ public:
   /// @brief Name of the parameter that broke the rule.
   [[nodiscard]] const std::string& parameter() const noexcept { return parameter_; }
 
-private:
+ private:
   std::string parameter_;
 };
 
 /// @brief A simulation could not go on (non-finite state, attitude singularity, no progress).
 /// The data recorded up to the failure is kept by the observers.
 class simulation_error : public std::runtime_error {
-public:
+ public:
   /// @param what description, naming the time and the state component that went bad
   /// @param time simulation time at which the failure was detected [s]
-  simulation_error(const std::string& what, double time)
-      : std::runtime_error(what), time_(time) {}
+  simulation_error(const std::string& what, double time) : std::runtime_error(what), time_(time) {}
   /// @brief Simulation time at which the failure was detected [s].
   [[nodiscard]] double time() const noexcept { return time_; }
 
-private:
+ private:
   double time_;
 };
 
@@ -74,8 +73,7 @@ template <class Scalar>
 void require_non_negative(const Scalar& value, std::string_view parameter) {
   require_finite(value, parameter);
   if (!(value_of(value) >= 0.0))
-    throw invalid_parameter(parameter,
-                            "must be non-negative (got " + to_string_value(value) + ")");
+    throw invalid_parameter(parameter, "must be non-negative (got " + to_string_value(value) + ")");
 }
 
 }  // namespace detail

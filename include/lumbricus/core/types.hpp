@@ -9,15 +9,20 @@
 namespace lumbricus {
 
 /// @brief 3-vector of `Scalar` (a force [N], moment [N m], velocity [m/s] or position [m]).
-template <class Scalar> using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+template <class Scalar>
+using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
 /// @brief 4-vector of `Scalar` (the four propeller forces F_L, F_R, F_F, F_B [N], or a quaternion).
-template <class Scalar> using Vector4 = Eigen::Matrix<Scalar, 4, 1>;
+template <class Scalar>
+using Vector4 = Eigen::Matrix<Scalar, 4, 1>;
 /// @brief 6-vector: a body velocity nu = [u v w p q r], a pose eta or a generalised force tau.
-template <class Scalar> using Vector6 = Eigen::Matrix<Scalar, 6, 1>;
+template <class Scalar>
+using Vector6 = Eigen::Matrix<Scalar, 6, 1>;
 /// @brief 3x3 matrix of `Scalar` (rotation, inertia tensor [kg m^2]).
-template <class Scalar> using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
+template <class Scalar>
+using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
 /// @brief 6x6 matrix of `Scalar` (mass, Coriolis or damping matrix in the body frame).
-template <class Scalar> using Matrix6 = Eigen::Matrix<Scalar, 6, 6>;
+template <class Scalar>
+using Matrix6 = Eigen::Matrix<Scalar, 6, 6>;
 
 /// @brief Body-frame degrees of freedom in SNAME order: surge, sway, heave, roll, pitch, yaw.
 /// The value is the index into nu = [u v w p q r] (and into tau = [X Y Z K M N]).
@@ -37,7 +42,8 @@ Matrix3<Scalar> skew(const Vector3<Scalar>& a) {
 
 namespace detail {
 
-template <class T, class = void> struct has_value_member : std::false_type {};
+template <class T, class = void>
+struct has_value_member : std::false_type {};
 template <class T>
 struct has_value_member<T, std::void_t<decltype(std::declval<const T&>().value())>>
     : std::true_type {};

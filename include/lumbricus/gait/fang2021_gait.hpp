@@ -87,9 +87,9 @@ template <class Scalar = double>
 /// @brief The experiment: gait (1, 1, 1) in the 129 mm pipe with the fitted efficiency.
 template <class Scalar = double, class Profile = CosineRamp>
 [[nodiscard]] PipeCrawler<Scalar, Profile> experiment_crawler() {
-  return PipeCrawler<Scalar, Profile>(ExperimentGait{}, segment_geometry<Scalar>(),
-                                      Scalar(stroke), Scalar(actuation_time),
-                                      Scalar(pipe_inner_diameter), Scalar(stroke_efficiency));
+  return PipeCrawler<Scalar, Profile>(ExperimentGait{}, segment_geometry<Scalar>(), Scalar(stroke),
+                                      Scalar(actuation_time), Scalar(pipe_inner_diameter),
+                                      Scalar(stroke_efficiency));
 }
 
 /// @brief The library's displacement of the body (mean of the segment midpoints) after the

@@ -27,7 +27,7 @@ namespace lumbricus {
 /// Class invariant: nA >= 1, nR >= 1, k >= 1 and N >= k (nA + nR) (see the file comment).
 /// @note Symbols of Eq. (11) of the paper.
 class GaitParameters {
-public:
+ public:
   /// @brief Builds and validates a gait.
   /// @param N total number of segments of the robot (segment 1 is at the head)
   /// @param k number of driving modules (peristaltic waves travelling at once)
@@ -65,7 +65,7 @@ public:
   /// @brief Equal when all four numbers are equal.
   friend constexpr bool operator==(const GaitParameters&, const GaitParameters&) = default;
 
-private:
+ private:
   static std::string rule(const char* what, int least, int got) {
     return std::string(what) + " must be at least " + std::to_string(least) + " (got " +
            std::to_string(got) + ")";
@@ -87,10 +87,12 @@ private:
 /// @note Symbols of Eq. (11) of the paper.
 template <int N, int k, int nA, int nR>
 struct Gait {
-  static_assert(nA >= 1, "Gait<N, k, nA, nR>: nA (anchoring segments per module) must be at "
-                         "least 1: a module with nothing anchored cannot hold the wall");
-  static_assert(nR >= 1, "Gait<N, k, nA, nR>: nR (relaxing/contracting segments per module) must "
-                         "be at least 1: with nR = 0 the wave never moves");
+  static_assert(nA >= 1,
+                "Gait<N, k, nA, nR>: nA (anchoring segments per module) must be at "
+                "least 1: a module with nothing anchored cannot hold the wall");
+  static_assert(nR >= 1,
+                "Gait<N, k, nA, nR>: nR (relaxing/contracting segments per module) must "
+                "be at least 1: with nR = 0 the wave never moves");
   static_assert(k >= 1, "Gait<N, k, nA, nR>: k (driving modules) must be at least 1");
   static_assert(static_cast<long long>(N) >= static_cast<long long>(k) * (nA + nR),
                 "Gait<N, k, nA, nR>: N (segments) must be at least k*(nA+nR): each module holds "
@@ -105,7 +107,7 @@ struct Gait {
   /// @brief nR, the relaxing/contracting segments per module.
   static constexpr int relaxing = nR;
   /// @brief Whether the gait moves (N > k (nA + nR)).
-  static constexpr bool moves = N > k * (nA + nR);
+  static constexpr bool moves = N > k*(nA + nR);
 
   /// @brief The same gait as a runtime value.
   [[nodiscard]] static constexpr GaitParameters parameters() noexcept {

@@ -73,9 +73,9 @@ struct CrawlSample {
 /// @tparam Profile servo profile policy (`CosineRamp`, `Smoothstep`, `LinearRamp`)
 /// @note Eq. (11) of the paper and its time-resolved schedule (design.md section 5).
 template <class Scalar = double, class Profile = CosineRamp>
-  requires ServoProfile<Profile, Scalar>
+requires ServoProfile<Profile, Scalar>
 class GaitKinematics {
-public:
+ public:
   /// @brief Kinematics of an anchoring gait.
   /// @param gait the gait (`GaitParameters` or any `Gait<N, k, nA, nR>`)
   /// @param dl axial deformation of one segment per actuation [m], > 0
@@ -95,8 +95,7 @@ public:
   /// the body changes shape but makes no progress; the mean of the segment midpoints (the centre
   /// of mass of equal segments, which nothing external pushes) stays at 0.
   /// @throws invalid_parameter naming "dl" or "dt"
-  [[nodiscard]] static GaitKinematics unanchored(const GaitParameters& gait, Scalar dl,
-                                                 Scalar dt) {
+  [[nodiscard]] static GaitKinematics unanchored(const GaitParameters& gait, Scalar dl, Scalar dt) {
     GaitKinematics result(gait, dl, dt, Scalar(1));
     result.progress_ = Scalar(0);
     return result;
@@ -135,8 +134,8 @@ public:
   /// @throws invalid_parameter naming "segment" or "t"
   [[nodiscard]] Scalar contracted_fraction(int segment, Scalar t) const {
     if (segment < 0 || segment >= gait().segments())
-      throw invalid_parameter("segment", "must be in 0 .. N-1 (got " + std::to_string(segment) +
-                                             ")");
+      throw invalid_parameter("segment",
+                              "must be in 0 .. N-1 (got " + std::to_string(segment) + ")");
     return fraction(segment, phase_at(t));
   }
 
@@ -148,8 +147,8 @@ public:
   void node_displacements(Scalar t, std::span<Scalar> out) const {
     const int N = gait().segments();
     if (out.size() != static_cast<std::size_t>(N) + 1)
-      throw invalid_parameter("out", "must hold N + 1 = " + std::to_string(N + 1) +
-                                         " nodes (got " + std::to_string(out.size()) + ")");
+      throw invalid_parameter("out", "must hold N + 1 = " + std::to_string(N + 1) + " nodes (got " +
+                                         std::to_string(out.size()) + ")");
     const Phase phase = phase_at(t);
     const Shape shape = shape_sums(phase);
     const Scalar base = mean_at(phase) - shape.mean_now + shape.mean_start;
@@ -187,7 +186,7 @@ public:
     return CrawlSample<Scalar>{t, head, head + dl_ * (shape.total_now - shape.total_start), mean};
   }
 
-private:
+ private:
   struct Phase {
     std::int64_t n;  // actuation index
     Scalar s;        // servo profile value s(tau) in [0, 1]

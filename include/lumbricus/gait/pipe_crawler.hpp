@@ -20,7 +20,7 @@ namespace lumbricus {
 /// @tparam Profile servo profile policy
 template <class Scalar = double, class Profile = CosineRamp>
 class PipeCrawler {
-public:
+ public:
   /// @param gait the gait (`GaitParameters` or any `Gait<N, k, nA, nR>`)
   /// @param geometry the segments
   /// @param dl axial shortening of a segment per actuation [m], in (0, belt length)
@@ -54,7 +54,7 @@ public:
   /// @brief Head, tail and mean displacement at time t >= 0 [s] -> [m].
   [[nodiscard]] CrawlSample<Scalar> sample(Scalar t) const { return kinematics_.sample(t); }
 
-private:
+ private:
   static Anchoring<Scalar> check(const SegmentGeometry<Scalar>& geometry, Scalar dl,
                                  Scalar pipe_diameter) {
     detail::require_positive(dl, "dl");

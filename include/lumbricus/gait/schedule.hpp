@@ -38,7 +38,7 @@ namespace lumbricus {
 
 /// @brief The schedule of a gait: per actuation, the state of every segment.
 class GaitSchedule {
-public:
+ public:
   /// @brief The schedule of `gait` (a `GaitParameters` or any `Gait<N, k, nA, nR>`).
   constexpr explicit GaitSchedule(const GaitParameters& gait) noexcept : gait_(gait) {}
 
@@ -89,8 +89,8 @@ public:
     if (out.size() != static_cast<std::size_t>(gait_.segments()))
       throw invalid_parameter("out", "must hold N = " + std::to_string(gait_.segments()) +
                                          " states (got " + std::to_string(out.size()) + ")");
-    for (int j = 0; j < gait_.segments(); ++j) out[static_cast<std::size_t>(j)] =
-        state_unchecked(j, actuation);
+    for (int j = 0; j < gait_.segments(); ++j)
+      out[static_cast<std::size_t>(j)] = state_unchecked(j, actuation);
   }
 
   /// @brief Contracted flag without range checks (used per sample by the kinematics).
@@ -113,7 +113,7 @@ public:
     return now ? SegmentState::idle_contracted : SegmentState::idle_elongated;
   }
 
-private:
+ private:
   [[nodiscard]] constexpr int block_start_unchecked(int module,
                                                     std::int64_t actuation) const noexcept {
     const std::int64_t N = gait_.segments();
@@ -136,15 +136,15 @@ private:
 
   void check_segment(int segment) const {
     if (segment < 0 || segment >= gait_.segments())
-      throw invalid_parameter("segment", "must be in 0 .. N-1 = " +
-                                             std::to_string(gait_.segments() - 1) + " (got " +
-                                             std::to_string(segment) + ")");
+      throw invalid_parameter(
+          "segment", "must be in 0 .. N-1 = " + std::to_string(gait_.segments() - 1) + " (got " +
+                         std::to_string(segment) + ")");
   }
   void check_module(int module) const {
     if (module < 0 || module >= gait_.modules())
-      throw invalid_parameter("module", "must be in 0 .. k-1 = " +
-                                            std::to_string(gait_.modules() - 1) + " (got " +
-                                            std::to_string(module) + ")");
+      throw invalid_parameter(
+          "module", "must be in 0 .. k-1 = " + std::to_string(gait_.modules() - 1) + " (got " +
+                        std::to_string(module) + ")");
   }
   static void check_actuation(std::int64_t actuation) {
     if (actuation < 0)

@@ -43,9 +43,9 @@ template <class Scalar = double>
   const Scalar e = shortening_ratio;
   detail::require_non_negative(e, "shortening_ratio");
   if (!(e < Scalar(1)))
-    throw invalid_parameter("shortening_ratio",
-                            "must be below 1: the chord must stay positive (got " +
-                                detail::to_string_value(e) + ")");
+    throw invalid_parameter(
+        "shortening_ratio",
+        "must be below 1: the chord must stay positive (got " + detail::to_string_value(e) + ")");
   if (e == Scalar(0)) return Scalar(0);
   const Scalar pi(3.14159265358979323846);
   Scalar lo(0);
@@ -102,10 +102,9 @@ template <class Scalar = double>
   detail::require_positive(belt_length, "belt_length");
   detail::require_positive(chord, "chord");
   if (!(chord <= belt_length))
-    throw invalid_parameter("chord", "must not exceed the belt length " +
-                                         detail::to_string_value(belt_length) +
-                                         " m: the belt is inextensible (got " +
-                                         detail::to_string_value(chord) + ")");
+    throw invalid_parameter(
+        "chord", "must not exceed the belt length " + detail::to_string_value(belt_length) +
+                     " m: the belt is inextensible (got " + detail::to_string_value(chord) + ")");
   return belt_bulge_from_shortening(belt_length, belt_length - chord);
 }
 
@@ -126,14 +125,13 @@ template <class Scalar = double>
 /// Immutable. Class invariant: all three are finite and positive.
 template <class Scalar = double>
 class SegmentGeometry {
-public:
+ public:
   /// @param belt_length s, length of each spring-steel belt [m] (paper: 0.080)
   /// @param relaxed_diameter outer diameter of the relaxed (elongated) segment [m] (0.105)
   /// @param drum_radius radius of the servo's cord drum [m] (0.02773 m / 145 deg = 0.01096)
   /// @throws invalid_parameter naming the parameter
   SegmentGeometry(Scalar belt_length, Scalar relaxed_diameter, Scalar drum_radius)
-      : belt_length_(belt_length), relaxed_diameter_(relaxed_diameter),
-        drum_radius_(drum_radius) {
+      : belt_length_(belt_length), relaxed_diameter_(relaxed_diameter), drum_radius_(drum_radius) {
     detail::require_positive(belt_length, "belt_length");
     detail::require_positive(relaxed_diameter, "relaxed_diameter");
     detail::require_positive(drum_radius, "drum_radius");
@@ -172,14 +170,13 @@ public:
     return relaxed_diameter_ + Scalar(2) * bulge(shortening);
   }
 
-private:
+ private:
   void check_shortening(Scalar shortening) const {
     detail::require_non_negative(shortening, "shortening");
     if (!(shortening < belt_length_))
       throw invalid_parameter("shortening", "must be below the belt length " +
-                                                detail::to_string_value(belt_length_) +
-                                                " m (got " + detail::to_string_value(shortening) +
-                                                ")");
+                                                detail::to_string_value(belt_length_) + " m (got " +
+                                                detail::to_string_value(shortening) + ")");
   }
 
   Scalar belt_length_;

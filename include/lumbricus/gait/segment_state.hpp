@@ -8,12 +8,12 @@ namespace lumbricus {
 
 /// @brief State of one segment during one actuation (design.md section 5).
 enum class SegmentState {
-  anchored,          ///< contracted, radially expanded, holding the pipe wall; length constant
-  elongating,        ///< contracted at the start, elongated at the end (pushes the front on)
-  contracting,       ///< elongated at the start, contracted at the end (pulls the rear on)
-  idle_elongated,    ///< elongated throughout, not touching the wall
-  idle_contracted,   ///< contracted throughout but not anchoring (only when a block wraps onto
-                     ///< itself or its neighbour, i.e. N < k (nA + 2 nR))
+  anchored,         ///< contracted, radially expanded, holding the pipe wall; length constant
+  elongating,       ///< contracted at the start, elongated at the end (pushes the front on)
+  contracting,      ///< elongated at the start, contracted at the end (pulls the rear on)
+  idle_elongated,   ///< elongated throughout, not touching the wall
+  idle_contracted,  ///< contracted throughout but not anchoring (only when a block wraps onto
+                    ///< itself or its neighbour, i.e. N < k (nA + 2 nR))
 };
 
 /// @brief Lower-case name of a state ("anchored", "elongating", ...).

@@ -12,11 +12,11 @@ namespace lumbricus {
 
 /// @brief A fitted circle: centre [m], diameter [m] and the RMS radial residual [m].
 struct CircleFit {
-  double center_x = 0;   ///< centre, first plane coordinate [m]
-  double center_y = 0;   ///< centre, second plane coordinate [m]
-  double diameter = 0;   ///< [m]; infinite for a straight path
+  double center_x = 0;      ///< centre, first plane coordinate [m]
+  double center_y = 0;      ///< centre, second plane coordinate [m]
+  double diameter = 0;      ///< [m]; infinite for a straight path
   double rms_residual = 0;  ///< RMS of (distance to centre - radius) [m]
-  bool valid = false;    ///< false if the points are (nearly) collinear or too few
+  bool valid = false;       ///< false if the points are (nearly) collinear or too few
 };
 
 /// @brief Algebraic (Kasa) least-squares circle through points (x_i, y_i) [m]: minimises

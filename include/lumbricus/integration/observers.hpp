@@ -16,10 +16,10 @@ namespace lumbricus {
 /// call reserve() first for a known length).
 template <class Model>
 struct Trajectory {
-  using state_type = typename Model::state_type;   ///< the model's state
-  using scalar_type = typename Model::scalar_type; ///< time type
-  std::vector<scalar_type> times;                  ///< observation times [s]
-  std::vector<state_type> states;                  ///< observed states
+  using state_type = typename Model::state_type;    ///< the model's state
+  using scalar_type = typename Model::scalar_type;  ///< time type
+  std::vector<scalar_type> times;                   ///< observation times [s]
+  std::vector<state_type> states;                   ///< observed states
 
   /// @brief Observer call.
   void operator()(const state_type& x, const scalar_type& t) {
@@ -50,7 +50,7 @@ inline constexpr const char* swimming_csv_header = "t,x,y,z,phi,theta,psi,u,v,w,
 /// destruction.
 template <class Model>
 class CsvObserver {
-public:
+ public:
   /// @param path output file; @throws invalid_parameter if it cannot be opened
   explicit CsvObserver(const std::string& path) : out_(path) {
     if (!out_) throw invalid_parameter("csv", "cannot open '" + path + "' for writing");
@@ -77,7 +77,7 @@ public:
   /// @brief Rows written (without the header).
   [[nodiscard]] std::size_t rows() const { return rows_; }
 
-private:
+ private:
   std::ofstream out_;
   std::size_t rows_ = 0;
 };

@@ -52,7 +52,7 @@ class TickStatistics {
   static_assert(SubBits >= 1 && SubBits < MaxOctave && MaxOctave < 63,
                 "TickStatistics needs 1 <= SubBits < MaxOctave < 63");
 
-public:
+ public:
   /// @brief Number of histogram bins (fixed at compile time; the histogram is a std::array).
   static constexpr int bin_count = (MaxOctave - SubBits + 3) * (1 << (SubBits - 1)) + 1;
   /// @brief Worst-case relative error of a reported percentile (half a bin).
@@ -134,7 +134,7 @@ public:
     return double(std::uint64_t{1} << (b / half - 1));
   }
 
-private:
+ private:
   double bin_midpoint(int b) const noexcept {
     // Exact bins hold one integer value; the others report their centre; overflow the max.
     if (b == bin_count - 1) return double(max_);
@@ -172,7 +172,7 @@ struct RealtimeReport {
   double simulated_time = 0.0;  ///< model time advanced [s]
   /// simulated_time / wall_time (1 when paced without overruns, >> 1 unpaced)
   double real_time_factor = 0.0;
-  TickSummary compute;          ///< tick compute times of this run [s]
+  TickSummary compute;  ///< tick compute times of this run [s]
 };
 
 /// @brief A fixed-tick integration loop of a model under a feedback controller.
@@ -208,7 +208,7 @@ class RealtimeLoop {
       "RealtimeLoop needs a fixed-step odeint stepper (rk4, euler, or an error stepper such as "
       "dopri5 used plainly); a controlled or dense-output stepper cannot keep a fixed tick");
 
-public:
+ public:
   /// The model's state type.
   using state_type = typename Model::state_type;
   /// The model's scalar (value and time) type.
@@ -256,8 +256,8 @@ public:
     stats_.clear();
     const scalar_type t_start = t_;
     const auto wall0 = clock::now();
-    const auto period = std::chrono::duration_cast<clock::duration>(
-        std::chrono::duration<double>(options_.tick));
+    const auto period =
+        std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(options_.tick));
     auto before = wall0;
     for (std::uint64_t k = 0; k < ticks; ++k) {
       tick_once(controller, observer);
@@ -313,7 +313,7 @@ public:
   /// @brief The stepper.
   [[nodiscard]] Stepper& stepper() noexcept { return stepper_; }
 
-private:
+ private:
   // The input of the odeint system: the forces held over the tick.
   struct HeldForces {
     const force_type* f;

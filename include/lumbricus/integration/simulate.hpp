@@ -15,11 +15,11 @@ namespace lumbricus {
 /// @brief What a simulation did.
 template <class State, class Scalar>
 struct SimulationResult {
-  State state;                 ///< final state
-  Scalar time;                 ///< final time [s]
-  std::size_t steps = 0;       ///< accepted steps
-  std::size_t rejected = 0;    ///< rejected trial steps (adaptive steppers)
-  std::size_t observations = 0;///< observer calls
+  State state;                   ///< final state
+  Scalar time;                   ///< final time [s]
+  std::size_t steps = 0;         ///< accepted steps
+  std::size_t rejected = 0;      ///< rejected trial steps (adaptive steppers)
+  std::size_t observations = 0;  ///< observer calls
 };
 
 /// @brief Options of simulate().
@@ -35,7 +35,8 @@ struct SimulationOptions {
 };
 
 namespace detail {
-template <class T, class = void> struct has_flush : std::false_type {};
+template <class T, class = void>
+struct has_flush : std::false_type {};
 template <class T>
 struct has_flush<T, std::void_t<decltype(std::declval<T&>().flush())>> : std::true_type {};
 
@@ -85,8 +86,8 @@ simulate(System& system, Stepper& stepper, typename std::decay_t<System>::state_
   using Model = std::decay_t<decltype(system.model())>;
   const double dtv = detail::value_of(dt);
   if (!(dtv > 0.0) || !std::isfinite(dtv))
-    throw invalid_parameter("dt", "must be positive and finite (got " +
-                                      detail::to_string_value(dtv) + ")");
+    throw invalid_parameter(
+        "dt", "must be positive and finite (got " + detail::to_string_value(dtv) + ")");
   if (!(detail::value_of(t1) >= detail::value_of(t0)))
     throw invalid_parameter("t1", "must not be before t0");
   if (!(options.initial_step >= 0.0) || !std::isfinite(options.initial_step))
@@ -180,13 +181,11 @@ simulate(System& system, Stepper& stepper, typename std::decay_t<System>::state_
 
 /// @brief simulate() with a temporary stepper (e.g. `simulate(sys, steppers::rk4<M>{}, ...)`).
 template <class System, class Stepper, class Observer>
-auto simulate(System& system, Stepper&& stepper, typename std::decay_t<System>::state_type x0,
-              typename std::decay_t<System>::scalar_type t0,
-              typename std::decay_t<System>::scalar_type t1,
-              typename std::decay_t<System>::scalar_type dt, Observer&& observer,
-              const SimulationOptions& options = {})
-  requires(!std::is_lvalue_reference_v<Stepper>)
-{
+auto simulate(
+    System& system, Stepper&& stepper, typename std::decay_t<System>::state_type x0,
+    typename std::decay_t<System>::scalar_type t0, typename std::decay_t<System>::scalar_type t1,
+    typename std::decay_t<System>::scalar_type dt, Observer&& observer,
+    const SimulationOptions& options = {}) requires(!std::is_lvalue_reference_v<Stepper>) {
   // The temporary lives until the end of this full expression: use it in place, no copy.
   return simulate(system, static_cast<std::remove_reference_t<Stepper>&>(stepper), std::move(x0),
                   t0, t1, dt, std::forward<Observer>(observer), options);

@@ -16,7 +16,9 @@ template <class Force>
 struct ConstantInput {
   Force force;  ///< forces (F_L, F_R, F_F, F_B for the paper's robot) [N]
   template <class Scalar, class State>
-  const Force& operator()(const Scalar& /*t*/, const State& /*x*/) const { return force; }
+  const Force& operator()(const Scalar& /*t*/, const State& /*x*/) const {
+    return force;
+  }
 };
 
 /// @brief Forces as a function of time only: f(t) [N].
@@ -24,7 +26,9 @@ template <class Fn>
 struct ScheduledInput {
   Fn fn;  ///< callable (Scalar t) -> forces
   template <class Scalar, class State>
-  decltype(auto) operator()(const Scalar& t, const State& /*x*/) const { return fn(t); }
+  decltype(auto) operator()(const Scalar& t, const State& /*x*/) const {
+    return fn(t);
+  }
 };
 
 /// @brief Feedback: forces from a controller of the time and the state, f(t, x) [N].
@@ -32,14 +36,16 @@ template <class Fn>
 struct FeedbackInput {
   Fn fn;  ///< callable (Scalar t, const state_type& x) -> forces
   template <class Scalar, class State>
-  decltype(auto) operator()(const Scalar& t, const State& x) const { return fn(t, x); }
+  decltype(auto) operator()(const Scalar& t, const State& x) const {
+    return fn(t, x);
+  }
 };
 
 /// @brief The odeint system of a model under an input: dxdt = f(x, input(t, x)).
 /// Holds the model by reference (models are immutable; odeint copies systems freely).
 template <class Model, class Input>
 class System {
-public:
+ public:
   /// odeint's state type.
   using state_type = typename Model::state_type;
   /// The scalar (value and time) type.
@@ -57,7 +63,7 @@ public:
   /// @brief The input policy.
   [[nodiscard]] const Input& input() const { return input_; }
 
-private:
+ private:
   const Model* model_;
   Input input_;
 };

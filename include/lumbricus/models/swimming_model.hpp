@@ -51,7 +51,7 @@ class SwimmingModel {
                 "QuaternionAttitude needs all six DOFs: a reduced model has at most one rotation "
                 "angle per axis and no singularity, use EulerAttitude");
 
-public:
+ public:
   /// @brief The scalar type.
   using scalar_type = Scalar;
   /// @brief The active DOF set.
@@ -78,8 +78,7 @@ public:
   static constexpr bool has_phi = DofSet::has(Dof::p), has_theta = DofSet::has(Dof::q),
                         has_psi = DofSet::has(Dof::r);
   /// @brief Whether the Euler-rate matrix can become singular (theta with phi or psi).
-  static constexpr bool euler_can_be_singular =
-      !is_quaternion && has_theta && (has_phi || has_psi);
+  static constexpr bool euler_can_be_singular = !is_quaternion && has_theta && (has_phi || has_psi);
 
   /// @param vehicle the robot's parameters; @param current an ocean current (default none)
   explicit SwimmingModel(vehicle_type vehicle, Current<Scalar> current = {})
@@ -170,8 +169,10 @@ public:
     static constexpr const char* quat_names[7] = {"x", "y", "z", "qw", "qx", "qy", "qz"};
     static constexpr const char* vel_names[6] = {"u", "v", "w", "p", "q", "r"};
     if (i < pose_size) {
-      if constexpr (is_quaternion) return quat_names[i];
-      else return pose_names[pose_index[static_cast<std::size_t>(i)]];
+      if constexpr (is_quaternion)
+        return quat_names[i];
+      else
+        return pose_names[pose_index[static_cast<std::size_t>(i)]];
     }
     return vel_names[idx(i - pose_size)];
   }
@@ -189,7 +190,7 @@ public:
     derivative_active(x, tau_a, dxdt);
   }
 
-private:
+ private:
   using velocity_vector = Eigen::Matrix<Scalar, velocity_size, 1>;
 
   // The derivative for the active rows tau_a of the body load.
@@ -205,8 +206,8 @@ private:
       using std::cos;
       using std::sin;
       const Vector3<Scalar> a = pose_angles(x);
-      const Scalar cf = cos(a(0)), sf = sin(a(0)), ct = cos(a(1)), st = sin(a(1)),
-                   cp = cos(a(2)), sp = sin(a(2));
+      const Scalar cf = cos(a(0)), sf = sin(a(0)), ct = cos(a(1)), st = sin(a(1)), cp = cos(a(2)),
+                   sp = sin(a(2));
       R << cp * ct, -sp * cf + cp * st * sf, sp * sf + cp * cf * st,  //
           sp * ct, cp * cf + sf * st * sp, -cp * sf + st * sp * cf,   //
           -st, ct * sf, ct * cf;
@@ -232,7 +233,8 @@ private:
       for (int i = 0; i < velocity_size; ++i) rhs_a(i) = tau_a(i) + rhs(idx(i));
     } else {
       const Vector6<Scalar> c = coriolis_force_from_momentum<Scalar>(M_a_ * nu_a, nu);
-      const velocity_vector d = active_damping(nu, std::make_integer_sequence<int, velocity_size>{});
+      const velocity_vector d =
+          active_damping(nu, std::make_integer_sequence<int, velocity_size>{});
       for (int i = 0; i < velocity_size; ++i) rhs_a(i) = tau_a(i) - c(idx(i)) - d(i);
       if (has_restoring_) {
         const Vector6<Scalar> g = vehicle_.restoring().vector(R);
@@ -264,7 +266,7 @@ private:
     }
   }
 
-public:
+ public:
   /// @brief Renormalises the quaternion of a state when it drifted by more than `tolerance`
   /// from unit norm; returns true if the state was changed. No-op (false) for Euler attitude.
   static bool normalize(state_type& x, double tolerance = 1e-12) {
@@ -308,7 +310,7 @@ public:
     }
   }
 
-private:
+ private:
   static constexpr int idx(int i) { return DofSet::index[static_cast<std::size_t>(i)]; }
 
   // Bit i set: body velocity i is active (may be non-zero); the others are held at zero.

@@ -17,12 +17,9 @@ enum class Mode : int {
 /// @brief The mode's name as written in CSV files: "crawling", "expanding" or "swimming".
 [[nodiscard]] constexpr std::string_view to_string(Mode mode) noexcept {
   switch (mode) {
-    case Mode::crawling:
-      return "crawling";
-    case Mode::expanding:
-      return "expanding";
-    case Mode::swimming:
-      return "swimming";
+    case Mode::crawling: return "crawling";
+    case Mode::expanding: return "expanding";
+    case Mode::swimming: return "swimming";
   }
   return "unknown";
 }

@@ -36,25 +36,25 @@ namespace lumbricus::presets {
 
 /// @brief The paper's published numbers used by the preset and its tests [SI units].
 struct Fang2021Data {
-  static constexpr double mass = 5.542;        ///< m [kg]
-  static constexpr double Ix = 0.007239;       ///< [kg m^2]
-  static constexpr double Iy = 0.684939;       ///< [kg m^2]
-  static constexpr double Iz = 0.685918;       ///< [kg m^2]
-  static constexpr double gravity = 9.8;       ///< g [m/s^2], as in the paper
-  static constexpr double length = 1.340;      ///< total length [m]
-  static constexpr double diameter = 0.105;    ///< relaxed body diameter [m]
+  static constexpr double mass = 5.542;            ///< m [kg]
+  static constexpr double Ix = 0.007239;           ///< [kg m^2]
+  static constexpr double Iy = 0.684939;           ///< [kg m^2]
+  static constexpr double Iz = 0.685918;           ///< [kg m^2]
+  static constexpr double gravity = 9.8;           ///< g [m/s^2], as in the paper
+  static constexpr double length = 1.340;          ///< total length [m]
+  static constexpr double diameter = 0.105;        ///< relaxed body diameter [m]
   static constexpr double propeller_span = 0.145;  ///< expanded horizontal propeller axes [m]
   static constexpr double vertical_arm = 0.40;     ///< L_F = L_B (assumption) [m]
   static constexpr double roll_damping = 0.01;     ///< K_p (assumption) [N m s]
   // ODE45 results of Fig. 12 used for identification:
-  static constexpr double forward_force = 0.6;     ///< F_L + F_R [N]
-  static constexpr double forward_speed = 0.374;   ///< [m/s]
-  static constexpr double sinking_force = 2.0;     ///< F_F + F_B [N]
-  static constexpr double sinking_speed = 0.234;   ///< [m/s]
-  static constexpr double circle_F_L = 10.0;       ///< [N]
-  static constexpr double circle_F_R = -5.0;       ///< [N]
-  static constexpr double circle_speed = 1.079;    ///< tangential speed [m/s]
-  static constexpr double circle_diameter = 1.733; ///< [m]
+  static constexpr double forward_force = 0.6;      ///< F_L + F_R [N]
+  static constexpr double forward_speed = 0.374;    ///< [m/s]
+  static constexpr double sinking_force = 2.0;      ///< F_F + F_B [N]
+  static constexpr double sinking_speed = 0.234;    ///< [m/s]
+  static constexpr double circle_F_L = 10.0;        ///< [N]
+  static constexpr double circle_F_R = -5.0;        ///< [N]
+  static constexpr double circle_speed = 1.079;     ///< tangential speed [m/s]
+  static constexpr double circle_diameter = 1.733;  ///< [m]
   // CFD results of Fig. 12, for comparison only:
   static constexpr double cfd_circle_diameter = 1.756;  ///< [m]
   static constexpr double cfd_circle_speed = 0.855;     ///< [m/s]
@@ -79,7 +79,8 @@ Damping<Scalar> fang2021_damping() {
   d.Z_w_absw = Scalar(D::sinking_force / (D::sinking_speed * D::sinking_speed));
   d.Y_v_absv = d.Z_w_absw;
   const double r = 2.0 * D::circle_speed / D::circle_diameter;  // steady yaw rate [rad/s]
-  const double N_T = D::circle_F_L * (D::propeller_span / 2) - D::circle_F_R * (D::propeller_span / 2);
+  const double N_T =
+      D::circle_F_L * (D::propeller_span / 2) - D::circle_F_R * (D::propeller_span / 2);
   d.N_r_absr = Scalar(N_T / (r * r));
   d.M_q_absq = d.N_r_absr;
   d.K_p = Scalar(D::roll_damping);

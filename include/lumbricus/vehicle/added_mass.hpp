@@ -12,12 +12,12 @@ namespace lumbricus {
 /// @brief Lamb's added-mass coefficients of a prolate spheroid (semi-axes a >= b, body x along a).
 template <class Scalar>
 struct SpheroidCoefficients {
-  Scalar e;       ///< eccentricity sqrt(1 - (b/a)^2) [-]
-  Scalar alpha0;  ///< axial shape integral [-]
-  Scalar beta0;   ///< transverse shape integral [-]; alpha0 + 2 beta0 = 2
-  Scalar k1;      ///< axial (surge) coefficient: lambda11 = k1 * fluid mass [-]
-  Scalar k2;      ///< transverse coefficient: lambda22 = lambda33 = k2 * fluid mass [-]
-  Scalar k_prime; ///< rotational coefficient: lambda55 = lambda66 = k' I_fluid [-]
+  Scalar e;        ///< eccentricity sqrt(1 - (b/a)^2) [-]
+  Scalar alpha0;   ///< axial shape integral [-]
+  Scalar beta0;    ///< transverse shape integral [-]; alpha0 + 2 beta0 = 2
+  Scalar k1;       ///< axial (surge) coefficient: lambda11 = k1 * fluid mass [-]
+  Scalar k2;       ///< transverse coefficient: lambda22 = lambda33 = k2 * fluid mass [-]
+  Scalar k_prime;  ///< rotational coefficient: lambda55 = lambda66 = k' I_fluid [-]
 };
 
 /// @brief Lamb's coefficients k1, k2, k' of a prolate spheroid with semi-axes a >= b > 0 [m].
@@ -39,8 +39,8 @@ SpheroidCoefficients<Scalar> lamb_coefficients(const Scalar& a, const Scalar& b)
   detail::require_positive(b, "b");
   if (detail::value_of(a) < detail::value_of(b))
     throw invalid_parameter("a", "semi-major axis must satisfy a >= b (prolate spheroid, got a = " +
-                                     detail::to_string_value(a) + " < b = " +
-                                     detail::to_string_value(b) + ")");
+                                     detail::to_string_value(a) +
+                                     " < b = " + detail::to_string_value(b) + ")");
   const Scalar one(1), two(2);
   const Scalar ratio = b / a;
   const Scalar one_minus_e2 = ratio * ratio;
@@ -90,7 +90,7 @@ SpheroidCoefficients<Scalar> lamb_coefficients(const Scalar& a, const Scalar& b)
 /// lambda44 = 0 is allowed (a spheroid has no roll added inertia).
 template <class Scalar>
 class AddedMass {
-public:
+ public:
   /// @brief No added mass (vacuum).
   AddedMass() { M_.setZero(); }
   /// @param M_A the full symmetric added-mass matrix [kg, kg m, kg m^2]
@@ -132,7 +132,7 @@ public:
     return AddedMass<Other>(M_.template cast<Other>());
   }
 
-private:
+ private:
   Matrix6<Scalar> M_;
 };
 

@@ -36,9 +36,7 @@ struct Current {
     return d;
   }
   /// @brief True when the current is exactly zero (lets the models skip the current terms).
-  [[nodiscard]] bool is_zero() const {
-    return detail::value_of(velocity.cwiseAbs().sum()) == 0.0;
-  }
+  [[nodiscard]] bool is_zero() const { return detail::value_of(velocity.cwiseAbs().sum()) == 0.0; }
 };
 
 }  // namespace lumbricus

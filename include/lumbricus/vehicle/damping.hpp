@@ -57,8 +57,8 @@ struct Damping {
 
   /// @brief Row `Row` of d(nu) when the components of nu outside the bit mask `NonZero`
   /// (bit i: nu(i) may be non-zero) are known to be zero: the terms they multiply are dropped
-  /// at compile time. `force()` is `force_row<0x3F, i>` for every row (one source of truth). The models use it
-  /// for the rows of their active DOFs (inactive velocities are held at zero).
+  /// at compile time. `force()` is `force_row<0x3F, i>` for every row (one source of truth). The
+  /// models use it for the rows of their active DOFs (inactive velocities are held at zero).
   template <unsigned NonZero, int Row>
   [[nodiscard]] Scalar force_row(const Vector6<Scalar>& nu) const {
     using std::abs;
@@ -98,7 +98,12 @@ struct Damping {
     } else {
       if constexpr (P) d += K_p * p + K_p_absp * p * abs(p);
     }
-    (void)u; (void)v; (void)w; (void)p; (void)q; (void)r;
+    (void)u;
+    (void)v;
+    (void)w;
+    (void)p;
+    (void)q;
+    (void)r;
     return d;
   }
 
@@ -168,7 +173,7 @@ struct Damping {
     return t;
   }
 
-private:
+ private:
   Scalar* find(std::string_view name) {
     if (name == "X_u|u|") name = "X_uu";
     for (const auto& e : table())

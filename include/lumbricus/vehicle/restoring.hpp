@@ -14,8 +14,8 @@ namespace lumbricus {
 /// the load on the body is -g(eta). With W = B and r_g = r_b (the paper's assumption 1) g = 0.
 template <class Scalar>
 struct Restoring {
-  Scalar weight{0};                           ///< W = m g [N]
-  Scalar buoyancy{0};                         ///< B = rho g V [N]
+  Scalar weight{0};                               ///< W = m g [N]
+  Scalar buoyancy{0};                             ///< B = rho g V [N]
   Vector3<Scalar> r_g = Vector3<Scalar>::Zero();  ///< centre of gravity, body frame [m]
   Vector3<Scalar> r_b = Vector3<Scalar>::Zero();  ///< centre of buoyancy, body frame [m]
 

@@ -28,8 +28,7 @@ void require_spd(const Eigen::Matrix<Scalar, N, N>& M, std::string_view paramete
   if (allow_semidefinite ? (lmin < -1e-12 * (scale > 0 ? scale : 1.0)) : !(lmin > 0.0))
     throw invalid_parameter(parameter, std::string("must be symmetric positive ") +
                                            (allow_semidefinite ? "semi-definite" : "definite") +
-                                           " (smallest eigenvalue " + to_string_value(lmin) +
-                                           ")");
+                                           " (smallest eigenvalue " + to_string_value(lmin) + ")");
 }
 }  // namespace detail
 
@@ -39,7 +38,7 @@ void require_spd(const Eigen::Matrix<Scalar, N, N>& M, std::string_view paramete
 /// triangle inequality of principal moments, every value finite (checked at construction).
 template <class Scalar>
 class RigidBody {
-public:
+ public:
   /// @param mass m [kg]
   /// @param inertia_cg inertia tensor about the centre of gravity, body axes [kg m^2]
   /// @param r_g centre of gravity relative to the body-frame origin [m] (0 in the paper)
@@ -53,8 +52,9 @@ public:
                  Iz = detail::value_of(Ig_(2, 2));
     const double tol = 1e-12 * (Ix + Iy + Iz);
     if (Ix + Iy < Iz - tol || Iy + Iz < Ix - tol || Iz + Ix < Iy - tol)
-      throw invalid_parameter("inertia", "diagonal moments must satisfy the triangle inequality "
-                                         "Ix + Iy >= Iz (and cyclic)");
+      throw invalid_parameter("inertia",
+                              "diagonal moments must satisfy the triangle inequality "
+                              "Ix + Iy >= Iz (and cyclic)");
     const Matrix3<Scalar> S = skew<Scalar>(rg_);
     M_.setZero();
     M_.template topLeftCorner<3, 3>() = m_ * Matrix3<Scalar>::Identity();
@@ -65,7 +65,8 @@ public:
 
   /// @brief Principal-axes body: diagonal inertia (Ix, Iy, Iz) about the CG [kg m^2].
   static RigidBody principal(const Scalar& mass, const Scalar& Ix, const Scalar& Iy,
-                             const Scalar& Iz, const Vector3<Scalar>& r_g = Vector3<Scalar>::Zero()) {
+                             const Scalar& Iz,
+                             const Vector3<Scalar>& r_g = Vector3<Scalar>::Zero()) {
     for (auto [v, n] : {std::pair{Ix, "Ix"}, std::pair{Iy, "Iy"}, std::pair{Iz, "Iz"}})
       detail::require_positive(v, n);
     return RigidBody(mass, Vector3<Scalar>(Ix, Iy, Iz).asDiagonal().toDenseMatrix(), r_g);
@@ -89,7 +90,7 @@ public:
     return RigidBody<Other>(Other(m_), Ig_.template cast<Other>(), rg_.template cast<Other>());
   }
 
-private:
+ private:
   Scalar m_;
   Matrix3<Scalar> Ig_;
   Vector3<Scalar> rg_;

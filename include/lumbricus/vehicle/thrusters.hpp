@@ -13,7 +13,7 @@ namespace lumbricus {
 /// @brief One fixed thruster: position and unit thrust direction in the body frame.
 template <class Scalar>
 struct Thruster {
-  Vector3<Scalar> position = Vector3<Scalar>::Zero();  ///< r_i, body frame [m]
+  Vector3<Scalar> position = Vector3<Scalar>::Zero();    ///< r_i, body frame [m]
   Vector3<Scalar> direction = Vector3<Scalar>::UnitX();  ///< d_i, unit vector, body frame [-]
 };
 
@@ -23,7 +23,7 @@ template <class Scalar, int N>
 class ThrusterArray {
   static_assert(N >= 1, "ThrusterArray needs at least one thruster");
 
-public:
+ public:
   /// Thrust forces of the N thrusters [N].
   using force_type = Eigen::Matrix<Scalar, N, 1>;
   /// The 6xN configuration matrix B.
@@ -37,9 +37,7 @@ public:
     for (int i = 0; i < N; ++i) {
       const auto& t = thrusters[static_cast<std::size_t>(i)];
       // Names are built only on failure: constructing a thruster map never allocates.
-      auto name = [i](const char* field) {
-        return "thruster[" + std::to_string(i) + "]." + field;
-      };
+      auto name = [i](const char* field) { return "thruster[" + std::to_string(i) + "]." + field; };
       for (int k = 0; k < 3; ++k) {
         if (!std::isfinite(detail::value_of(t.position(k))))
           detail::require_finite(t.position(k), name("position"));
@@ -66,7 +64,7 @@ public:
     return ThrusterArray<Other, N>(B_.template cast<Other>());
   }
 
-private:
+ private:
   matrix_type B_;
 };
 
@@ -104,9 +102,9 @@ ThrusterArray<Scalar, 4> four_propeller_layout(const Scalar& L_L, const Scalar& 
 /// the hull), full thrust once expanded. The vertical propellers are unaffected.
 template <class Scalar>
 struct FourPropeller {
-  Scalar L_L{0}, L_R{0};  ///< expanded arms of the left and right propellers [m]
-  Scalar L_F{0}, L_B{0};  ///< arms of the front and back propellers [m]
-  Scalar L_contracted{0}; ///< arm of the left/right propellers when contracted [m]
+  Scalar L_L{0}, L_R{0};   ///< expanded arms of the left and right propellers [m]
+  Scalar L_F{0}, L_B{0};   ///< arms of the front and back propellers [m]
+  Scalar L_contracted{0};  ///< arm of the left/right propellers when contracted [m]
 
   /// @brief The thruster map at deployment s in [0, 1] (1 = expanded, the swimming layout).
   /// @throws invalid_parameter if s is outside [0, 1].

@@ -18,7 +18,7 @@ namespace lumbricus {
 /// M = M_RB + M_A symmetric positive definite.
 template <class Scalar, int NumThrusters = 4>
 class Vehicle {
-public:
+ public:
   /// Thrust forces [N] of the vehicle's thrusters.
   using force_type = typename ThrusterArray<Scalar, NumThrusters>::force_type;
   /// @brief Number of thrusters.
@@ -77,7 +77,7 @@ public:
                                         t_.template cast<Other>());
   }
 
-private:
+ private:
   RigidBody<Scalar> rb_;
   AddedMass<Scalar> ma_;
   Damping<Scalar> d_;
