@@ -1,11 +1,14 @@
-# Every examples/*.cpp is one executable of the same name. What several examples share
-# (support/*.cpp: one swimming run for every model and stepper, the trim) is compiled once, into
-# lumbricus_example_support. All of them use the precompiled umbrella header (LUMBRICUS_PCH).
-file(GLOB lumbricus_example_support_sources CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-add_library(lumbricus_example_support STATIC ${lumbricus_example_support_sources})
+# Every examples/*.cpp is one executable of the same name. What several examples share is
+# compiled once: lumbricus_example_support (support/swim.cpp: one swimming run for every model
+# and stepper) and lumbricus_example_trim (support/trim.cpp: the maneuver tool's --trim for
+# every model; a separate library so that the showcase does not wait for it). All of them use
+# the precompiled umbrella header (LUMBRICUS_PCH).
+add_library(lumbricus_example_support STATIC support/swim.cpp)
 target_link_libraries(lumbricus_example_support PUBLIC lumbricus_dev)
 lumbricus_use_pch(lumbricus_example_support)
+add_library(lumbricus_example_trim STATIC support/trim.cpp)
+target_link_libraries(lumbricus_example_trim PUBLIC lumbricus_example_support)
+lumbricus_use_pch(lumbricus_example_trim)
 
 file(GLOB lumbricus_example_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src IN LISTS lumbricus_example_sources)
@@ -15,3 +18,4 @@ foreach(src IN LISTS lumbricus_example_sources)
   target_compile_definitions(${name} PRIVATE LUMBRICUS_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   lumbricus_use_pch(${name})
 endforeach()
+target_link_libraries(maneuver PRIVATE lumbricus_example_trim)
