@@ -82,9 +82,8 @@ int main(int argc, char** argv) {
     if (args.has("--stepper")) {
       o.stepper = args.get("--stepper");
       if (!swim::known_stepper(o.stepper))
-        throw cli::UsageError{
-            "--stepper",
-            "unknown stepper '" + o.stepper + "' (rk4|dopri5|cash-karp|fehlberg78|bulirsch-stoer)"};
+        throw cli::UsageError{"--stepper",
+                              "unknown stepper '" + o.stepper + "' (" + swim::stepper_names + ")"};
     }
     if (args.has("--rtol")) o.rtol = cli::parse_positive("--rtol", args.get("--rtol"));
     if (args.has("--atol")) o.atol = cli::parse_positive("--atol", args.get("--atol"));

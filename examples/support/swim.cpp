@@ -50,10 +50,8 @@ Summary run(const Options& o) {
     steppers::bulirsch_stoer<Model> s(o.atol, o.rtol);
     res = simulate(system, s, x0, 0.0, o.duration, o.dt, std::ref(obs));
   } else {
-    throw lumbricus::invalid_parameter("stepper",
-                                       "one of rk4, dopri5, cash-karp, fehlberg78, "
-                                       "bulirsch-stoer (got '" +
-                                           o.stepper + "')");
+    throw lumbricus::invalid_parameter(
+        "stepper", "one of " + std::string(stepper_names) + " (got '" + o.stepper + "')");
   }
   Summary sum;
   sum.t = res.time;

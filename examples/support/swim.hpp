@@ -41,6 +41,9 @@ struct Summary {
   std::size_t steps = 0;
 };
 
+/// The steppers' names as the maneuver tool spells them, for messages.
+inline constexpr const char* stepper_names = "rk4|dopri5|cash-karp|fehlberg78|bulirsch-stoer";
+
 /// Names of the steppers, as the maneuver tool spells them.
 inline bool known_stepper(const std::string& s) {
   return s == "rk4" || s == "dopri5" || s == "cash-karp" || s == "fehlberg78" ||
