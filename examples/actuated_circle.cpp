@@ -4,7 +4,7 @@
 // turned into rotor speeds by the static curve at zero inflow). Prints the circle diameter, the
 // steady speed, the transient (time to 90 % of the steady speed) and the delivered thrust.
 //
-//   actuated_circle [--csv PREFIX] [--png]   (--png needs --csv; uses gnuplot)
+//   actuated_circle [--csv PREFIX] [--png PREFIX]   (PNGs with gnuplot)
 //
 // CSV: PREFIXactuated_{ideal,lag,propeller}.csv with t,x,...,r,F_L,F_R,F_F,F_B.
 #include <iomanip>
@@ -67,25 +67,26 @@ Row run(const std::string& name, const Model& model, const Vector4<double>& comm
 }
 
 constexpr const char* usage =
-    R"(usage: actuated_circle [--csv PREFIX [--png]]
+    R"(usage: actuated_circle [--csv PREFIX] [--png PREFIX]
 
 The paper's circle (F_L = 10 N, F_R = -5 N, SurgeYaw) with ideal, lagged and propeller
 actuators side by side: diameter, speed, time to 90 % speed, delivered thrust.
   --csv PREFIX  write PREFIXactuated_<ideal|lag|propeller>.csv
                 (a directory needs its trailing slash: out/)
-  --png         also plot them with gnuplot (examples/scripts/plot_actuated_circle.sh)
-Exit codes: 0 success, 2 bad arguments, 1 a run failed or a file could not be written.
+  --png PREFIX  draw PREFIXactuated_circle_trajectory.png and
+                PREFIXactuated_circle_transient.png with gnuplot
+                (examples/scripts/plot_actuated_circle.sh)
+Exit codes: 0 success, 2 bad arguments, 1 a run failed or a file could not be written or drawn.
 )";
 
 int run_tool(int argc, char** argv) {
-  const cli::Args args(argc, argv, {"--csv"}, {"--png"});
+  const cli::Args args(argc, argv, {"--csv", "--png"}, {});
   if (args.help()) {
     std::cout << usage;
     return 0;
   }
-  const std::string prefix = args.get_or("--csv", "");
-  const bool png = args.has("--png");
-  if (png && prefix.empty()) throw cli::UsageError{"--png", "needs --csv PREFIX"};
+  const plot::FigureOutput out(args, /*multi=*/true);
+  const std::string& prefix = out.csv();
   const Vector4<double> thrust(10, -5, 0, 0);
   const auto ideal = presets::fang2021_actuated<SurgeYaw<>>(IdealThrusters<double, 4>{});
   const auto lag = presets::fang2021_actuated<SurgeYaw<>>(presets::fang2021_lagged_thrusters());
@@ -110,7 +111,7 @@ int run_tool(int argc, char** argv) {
                "ahead as the\nrobot speeds up (K_T falls with J = u_a / (n D)) while the "
                "reversed one gains: slower,\nwith a different turn. Paper (ideal, ODE45): "
                "1.733 m at 1.079 m/s.\n";
-  if (png) plot::figure_pngs("plot_actuated_circle.sh", prefix);
+  out.draw("plot_actuated_circle.sh");
   return 0;
 }
 }  // namespace

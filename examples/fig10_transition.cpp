@@ -8,9 +8,9 @@
 //
 //   fig10_transition [--swim SECONDS] [--csv FILE] [--png FILE]     (--swim in [0, 3600])
 //
-// --csv writes t,mode,x,y,z,psi,u,speed,deployment,module_x (multimode/csv.hpp); --png plots
-// with gnuplot through examples/scripts/plot_fig10.sh; without gnuplot the example says so and
-// still succeeds.
+// --csv writes t,mode,x,y,z,psi,u,speed,deployment,module_x (multimode/csv.hpp); --png draws
+// the PNG with gnuplot (examples/scripts/plot_fig10.sh); a PNG that cannot be drawn fails the
+// run (exit 1).
 #include <lumbricus/lumbricus.hpp>
 #include <lumbricus/multimode.hpp>
 
@@ -31,7 +31,7 @@ Fig. 10 of the paper: crawl out of the pipe, expand the propellers, swim forward
                   held in memory, 100 samples a second)
   --csv FILE      write t,mode,x,y,z,psi,u,speed,deployment,module_x to FILE
   --png FILE      plot with gnuplot (examples/scripts/plot_fig10.sh)
-Exit codes: 0 success, 2 bad arguments, 1 a file could not be written.
+Exit codes: 0 success, 2 bad arguments, 1 a file could not be written or drawn.
 )";
 
 int run(int argc, char** argv) {
@@ -41,7 +41,8 @@ int run(int argc, char** argv) {
     std::cout << usage;
     return 0;
   }
-  std::string csv_path = args.get_or("--csv", ""), png_path = args.get_or("--png", "");
+  const plot::FigureOutput out(args, /*multi=*/false, "fig10.csv");
+  const std::string& csv_path = out.csv();
   double swim = fig10::swim_duration;
   if (args.has("--swim")) swim = cli::parse_in("--swim", args.get("--swim"), 0.0, 3600.0);
 
@@ -90,21 +91,15 @@ int run(int argc, char** argv) {
                 m.sample->t, std::string(lumbricus::to_string(m.sample->mode)).c_str(),
                 m.sample->position(0), m.sample->module_x, m.sample->u, m.sample->deployment);
 
-  const bool temporary = csv_path.empty() && !png_path.empty();
-  if (temporary)
-    csv_path = (std::filesystem::temp_directory_path() / "lumbricus_fig10.csv").string();
   if (!csv_path.empty()) {
     try {
       lumbricus::write_csv(csv_path, tr);
     } catch (const lumbricus::invalid_parameter& e) {
-      throw cli::Failure{std::string(temporary ? "--png" : "--csv") + ": " + e.what()};
+      throw cli::Failure{std::string(out.csv_requested() ? "--csv" : "--png") + ": " + e.what()};
     }
-    if (!temporary) std::cout << "csv: " << csv_path << '\n';
+    if (out.csv_requested()) std::cout << "csv: " << csv_path << '\n';
   }
-  if (!png_path.empty() &&
-      plot::run_script("plot_fig10.sh", {csv_path, png_path}) == plot::Outcome::failed)
-    std::cout << "png: not written (see the message above)\n";
-  if (temporary) std::filesystem::remove(csv_path);
+  out.draw("plot_fig10.sh");
   return 0;
 }
 }  // namespace

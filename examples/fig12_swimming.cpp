@@ -1,7 +1,7 @@
 // Fig. 12 of the paper recomputed: the circle manoeuvre (a, b) with the paper's SurgeYaw model
 // and with the coupled Planar and SixDof models, the forward run (c) and the sinking run (d).
 //
-//   fig12_swimming [--csv PREFIX [--png]]     (--png needs --csv; uses gnuplot)
+//   fig12_swimming [--csv PREFIX] [--png PREFIX]     (PNGs with gnuplot)
 //
 // Why the circles differ: the paper's Eq. 4 suppresses sway. The coupled models let the body
 // side-slip; the slender body's Munk moment (lambda11 - lambda22) u v then turns it further
@@ -16,38 +16,31 @@
 
 namespace {
 constexpr const char* usage =
-    R"(usage: fig12_swimming [--csv PREFIX [--png]]
+    R"(usage: fig12_swimming [--csv PREFIX] [--png PREFIX]
 
 Fig. 12 a-d of the paper recomputed (circle, forward, sinking) and tabulated.
   --csv PREFIX  write PREFIXfig12ab_surge_yaw.csv, PREFIXfig12ab_planar.csv,
                 PREFIXfig12ab_six_dof.csv, PREFIXfig12c_forward.csv, PREFIXfig12d_sinking.csv
                 (a directory needs its trailing slash: out/)
-  --png         also plot them with gnuplot (examples/scripts/plot_fig12.sh) to PREFIX*.png
-Exit codes: 0 success, 2 bad arguments, 1 a file could not be written.
+  --png PREFIX  draw PREFIXfig12ab_trajectory.png, PREFIXfig12b_speed.png and
+                PREFIXfig12cd_speed.png with gnuplot (examples/scripts/plot_fig12.sh)
+Exit codes: 0 success, 2 bad arguments, 1 a file could not be written or drawn.
 )";
 
 int run(int argc, char** argv) {
-  const cli::Args args(argc, argv, {"--csv"}, {"--png"});
+  const cli::Args args(argc, argv, {"--csv", "--png"}, {});
   if (args.help()) {
     std::cout << usage;
     return 0;
   }
-  const std::string prefix = args.get_or("--csv", "");
-  const bool png = args.has("--png");
-  if (png && prefix.empty()) throw cli::UsageError{"--png", "needs --csv PREFIX"};
+  const plot::FigureOutput out(args, /*multi=*/true);
   std::cout << "Fig. 12: swimming of the fang2021 robot (lumbricus::presets::fang2021)\n\n";
-  table::print(paper::fig12_rows(prefix));
+  table::print(paper::fig12_rows(out.csv()));
   std::cout
       << "\nThe SurgeYaw rows reproduce the paper's ODE45 numbers (the damping was identified\n"
          "from them). Planar/SixDof keep sway: the Munk moment and the sway drag give a\n"
          "tighter, slower circle with the same forces (physics, not a bug).\n";
-  if (png) {
-    const plot::Outcome plotted = plot::run_script("plot_fig12.sh", {prefix});
-    if (plotted == plot::Outcome::done)
-      std::cout << "PNGs written with prefix " << prefix << '\n';
-    else if (plotted == plot::Outcome::failed)
-      std::cout << "no PNG written (see the message above); the CSVs are there\n";
-  }
+  out.draw("plot_fig12.sh");
   return 0;
 }
 }  // namespace

@@ -1,13 +1,13 @@
 // The paper's Fig. 13 locomotion maps from the library's steady states.
 //
-//   fig13_locomotion_maps [--csv PREFIX [--png]] [--threads N] [--n POINTS] [--range F_MAX]
+//   fig13_locomotion_maps [--csv PREFIX] [--png PREFIX] [--threads N] [--n POINTS] [--range F_MAX]
 //                         [--planar]          (--out DIR: the old spelling of --csv DIR/)
 //
 // (a) steady speed against coupled force, horizontal (Surge, Eq. 6) vs vertical (Heave, Eq. 10);
 // (b) tangential speed and (c) log10 turning diameter over F_L x F_R with the circle model
 //     (SurgeYaw, Eq. 4), or the coupled Planar model with --planar.
 // With --csv writes PREFIXfig13a.csv and PREFIXfig13bc.csv (columns documented in
-// lumbricus/analysis/locomotion_maps.hpp) and, with --png, the PNG heat maps via
+// lumbricus/analysis/locomotion_maps.hpp); with --png PREFIX the PNG maps via
 // examples/scripts/plot_fig13.sh (gnuplot).
 #include <chrono>
 #include <cstdio>
@@ -28,13 +28,14 @@ using namespace lumbricus::analysis;
 namespace {
 
 constexpr const char* usage =
-    R"(usage: fig13_locomotion_maps [--csv PREFIX [--png]] [--threads N] [--n POINTS]
+    R"(usage: fig13_locomotion_maps [--csv PREFIX] [--png PREFIX] [--threads N] [--n POINTS]
                              [--range F_MAX] [--planar]
 
 The paper's Fig. 13 maps from the library's steady states.
   --csv PREFIX  write PREFIXfig13a.csv and PREFIXfig13bc.csv (a directory stands for DIR/;
                 --out DIR, the old spelling, is the same as --csv DIR/)
-  --png         also draw PREFIXfig13{a,b,c}.png (examples/scripts/plot_fig13.sh, gnuplot)
+  --png PREFIX  draw PREFIXfig13a.png, PREFIXfig13b.png and PREFIXfig13c.png with gnuplot
+                (examples/scripts/plot_fig13.sh)
   --threads N   worker threads, 0 = all cores (default 0, at most 1024)
   --n POINTS    grid points per force axis, 2 .. 401 (default 41)
   --range F_MAX forces in [-F_MAX, F_MAX] N, 0 < F_MAX <= 1000 (default 10)
@@ -99,20 +100,19 @@ void summarise(const TurningMap& map, double seconds, unsigned threads, const ch
 }
 
 int run(int argc, char** argv) {
-  const cli::Args args(argc, argv, {"--csv", "--out", "--threads", "--n", "--range"},
-                       {"--png", "--planar"});
+  const cli::Args args(argc, argv, {"--csv", "--png", "--out", "--threads", "--n", "--range"},
+                       {"--planar"});
   if (args.help()) {
     std::cout << usage;
     return 0;
   }
   if (args.has("--csv") && args.has("--out"))
     throw cli::UsageError{"--out", "is the old spelling of --csv: give one of them"};
-  std::string prefix = args.get_or("--csv", "");
-  if (args.has("--out")) prefix = args.get("--out") + "/";
-  if (!prefix.empty() && std::filesystem::is_directory(prefix) && prefix.back() != '/')
-    prefix += '/';
-  const bool png = args.has("--png"), planar = args.has("--planar");
-  if (png && prefix.empty()) throw cli::UsageError{"--png", "needs --csv PREFIX"};
+  const plot::FigureOutput out(
+      args.has("--out") ? args.get("--out") + "/" : args.get_or("--csv", ""),
+      args.get_or("--png", ""), /*multi=*/true);
+  const std::string& prefix = out.csv();
+  const bool planar = args.has("--planar");
   const auto threads = static_cast<unsigned>(
       args.has("--threads") ? cli::parse_count("--threads", args.get("--threads"), 0, 1024) : 0);
   const auto n = static_cast<std::size_t>(
@@ -162,10 +162,11 @@ int run(int argc, char** argv) {
       circle.turning.diameter, circle.turning.speed);
   if (!prefix.empty()) {
     map.write_csv(prefix + "fig13bc.csv");
-    std::printf("\nwrote %sfig13a.csv and %sfig13bc.csv\n", prefix.c_str(), prefix.c_str());
+    if (out.csv_requested())
+      std::printf("\nwrote %sfig13a.csv and %sfig13bc.csv\n", prefix.c_str(), prefix.c_str());
   }
-  if (png && plot::run_script("plot_fig13.sh", {prefix}) == plot::Outcome::failed)
-    std::printf("png: not written (see the message above); the CSVs are there\n");
+  std::fflush(stdout);
+  out.draw("plot_fig13.sh");
   return 0;
 }
 

@@ -3,8 +3,8 @@
 //
 //   fig14_gait_speeds [--csv FILE] [--png FILE]
 //
-// --png plots with gnuplot through examples/scripts/plot_gait.sh; without gnuplot the example
-// says so and still succeeds.
+// --png draws the PNG with gnuplot (examples/scripts/plot_gait.sh); a PNG that cannot be drawn
+// fails the run (exit 1).
 #include <lumbricus/gait.hpp>
 
 #include <cstdio>
@@ -21,10 +21,14 @@ int run(int argc, char** argv) {
   const cli::Args args(argc, argv, {"--csv", "--png"}, {});
   if (args.help()) {
     std::cout << "usage: fig14_gait_speeds [--csv FILE] [--png FILE]\n"
-                 "Exit codes: 0 success, 2 bad arguments, 1 a file could not be written.\n";
+                 "  --csv FILE  write the CSV\n"
+                 "  --png FILE  draw the PNG with gnuplot (examples/scripts/plot_gait.sh)\n"
+                 "Exit codes: 0 success, 2 bad arguments, 1 a file could not be written or "
+                 "drawn.\n";
     return 0;
   }
-  std::string csv_path = args.get_or("--csv", ""), png_path = args.get_or("--png", "");
+  const plot::FigureOutput out(args, /*multi=*/false, "fig14.csv");
+  const std::string& csv_path = out.csv();
 
   namespace paper = lumbricus::fang2021_gait;
   const auto library = paper::table1_speeds();
@@ -50,21 +54,15 @@ int run(int argc, char** argv) {
       "%.3f cm/s\n",
       100 * library[4], 100 * library[3]);
 
-  const bool temporary = csv_path.empty() && !png_path.empty();
-  if (temporary)
-    csv_path = (std::filesystem::temp_directory_path() / "lumbricus_fig14.csv").string();
   if (!csv_path.empty()) {
     std::ofstream csv(csv_path);
     if (!csv) throw cli::Failure{"--csv: cannot open '" + csv_path + "' for writing"};
     csv << "gait,k,nA,nR,paper_cm_s,library_cm_s\n" << rows;
     csv.close();  // flushes: a full disk shows here
     if (!csv) throw cli::Failure{"--csv: cannot write '" + csv_path + "'"};
-    if (!temporary) std::cout << "csv: " << csv_path << '\n';
+    if (out.csv_requested()) std::cout << "csv: " << csv_path << '\n';
   }
-  if (!png_path.empty() &&
-      plot::run_script("plot_gait.sh", {"fig14", csv_path, png_path}) == plot::Outcome::failed)
-    std::cout << "png: not written (see the message above)\n";
-  if (temporary) std::filesystem::remove(csv_path);
+  out.draw("plot_gait.sh", {"fig14"});
   return 0;
 }
 }  // namespace

@@ -5,8 +5,8 @@
 //
 //   fig6_pipe_crawl [--csv FILE] [--png FILE]
 //
-// --png plots with gnuplot through examples/scripts/plot_gait.sh; without gnuplot the example
-// says so and still succeeds.
+// --png draws the PNG with gnuplot (examples/scripts/plot_gait.sh); a PNG that cannot be drawn
+// fails the run (exit 1).
 #include <lumbricus/gait.hpp>
 
 #include <cstdio>
@@ -23,10 +23,14 @@ int run(int argc, char** argv) {
   const cli::Args args(argc, argv, {"--csv", "--png"}, {});
   if (args.help()) {
     std::cout << "usage: fig6_pipe_crawl [--csv FILE] [--png FILE]\n"
-                 "Exit codes: 0 success, 2 bad arguments, 1 a file could not be written.\n";
+                 "  --csv FILE  write the CSV\n"
+                 "  --png FILE  draw the PNG with gnuplot (examples/scripts/plot_gait.sh)\n"
+                 "Exit codes: 0 success, 2 bad arguments, 1 a file could not be written or "
+                 "drawn.\n";
     return 0;
   }
-  std::string csv_path = args.get_or("--csv", ""), png_path = args.get_or("--png", "");
+  const plot::FigureOutput out(args, /*multi=*/false, "fig6.csv");
+  const std::string& csv_path = out.csv();
 
   namespace paper = lumbricus::fang2021_gait;
   const lumbricus::PipeCrawler<double> crawler = paper::experiment_crawler();
@@ -56,9 +60,6 @@ int run(int argc, char** argv) {
   std::printf("stroke efficiency    -         %.6f (fitted: 0.428 m / ideal 60 s displacement)\n",
               paper::stroke_efficiency);
 
-  const bool temporary = csv_path.empty() && !png_path.empty();
-  if (temporary)
-    csv_path = (std::filesystem::temp_directory_path() / "lumbricus_fig6.csv").string();
   if (!csv_path.empty()) {
     std::ofstream csv(csv_path);
     if (!csv) throw cli::Failure{"--csv: cannot open '" + csv_path + "' for writing"};
@@ -72,12 +73,9 @@ int run(int argc, char** argv) {
     }
     csv.close();  // flushes: a full disk shows here
     if (!csv) throw cli::Failure{"--csv: cannot write '" + csv_path + "'"};
-    if (!temporary) std::cout << "csv: " << csv_path << '\n';
+    if (out.csv_requested()) std::cout << "csv: " << csv_path << '\n';
   }
-  if (!png_path.empty() &&
-      plot::run_script("plot_gait.sh", {"fig6", csv_path, png_path}) == plot::Outcome::failed)
-    std::cout << "png: not written (see the message above)\n";
-  if (temporary) std::filesystem::remove(csv_path);
+  out.draw("plot_gait.sh", {"fig6"});
   return 0;
 }
 }  // namespace

@@ -1,27 +1,20 @@
 #!/bin/sh
 # Plots the CSVs written by examples/actuated_circle into PNGs.
-#   plot_actuated_circle.sh [--install] PREFIX
-# reads PREFIXactuated_{ideal,lag,propeller}.csv; writes PREFIXactuated_circle_trajectory.png
-# and PREFIXactuated_circle_transient.png. Needs gnuplot (--install: apt-get install -y
-# gnuplot-nox).
+#   plot_actuated_circle.sh CSV_PREFIX PNG_PREFIX
+# reads CSV_PREFIXactuated_{ideal,lag,propeller}.csv; writes PNG_PREFIXactuated_circle_trajectory.png
+# and PNG_PREFIXactuated_circle_transient.png. Needs gnuplot (scripts/install-deps.sh installs gnuplot-nox).
 set -eu
-install=0
-if [ "${1:-}" = "--install" ]; then install=1; shift; fi
-if [ $# -ne 1 ]; then echo "usage: plot_actuated_circle.sh [--install] PREFIX" >&2; exit 2; fi
+if [ $# -ne 2 ]; then echo "usage: plot_actuated_circle.sh CSV_PREFIX PNG_PREFIX" >&2; exit 2; fi
 p=$1
+o=$2
 if ! command -v gnuplot >/dev/null 2>&1; then
-  if [ "$install" -eq 1 ]; then
-    apt-get install -y gnuplot-nox >/dev/null
-  else
-    echo "plot_actuated_circle.sh: gnuplot not found; install it with" \
-         "'apt-get install -y gnuplot-nox' or rerun with --install (no PNG written)" >&2
-    exit 3
-  fi
+  echo "plot_actuated_circle.sh: gnuplot not found (scripts/install-deps.sh installs gnuplot-nox)" >&2
+  exit 3
 fi
-gnuplot <<GP
+gnuplot >/dev/null <<GP
 set terminal pngcairo size 800,700 noenhanced
 set datafile separator ','
-set output '${p}actuated_circle_trajectory.png'
+set output '${o}actuated_circle_trajectory.png'
 set title 'Circle F_L = 10 N, F_R = -5 N: ideal, lagged and propeller actuators (x north, y east)'
 set xlabel 'y [m]'; set ylabel 'x [m]'; set size ratio -1; set key top left
 plot '${p}actuated_ideal.csv' skip 1 using 3:2 with lines lw 2 title 'ideal', \
@@ -29,7 +22,7 @@ plot '${p}actuated_ideal.csv' skip 1 using 3:2 with lines lw 2 title 'ideal', \
      '${p}actuated_propeller.csv' skip 1 using 3:2 with lines lw 2 title 'propeller + motor'
 set terminal pngcairo size 900,700 noenhanced
 set size noratio
-set output '${p}actuated_circle_transient.png'
+set output '${o}actuated_circle_transient.png'
 set multiplot layout 2,1
 set title 'Surge speed u'
 set xlabel 't [s]'; set ylabel 'u [m/s]'; set xrange [0:20]

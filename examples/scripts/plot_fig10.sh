@@ -24,7 +24,7 @@ if ! command -v gnuplot >/dev/null 2>&1; then
   fi
 fi
 
-gnuplot <<GP
+gnuplot >/dev/null <<GP
 set terminal pngcairo size 1000,700 noenhanced
 set output '$png'
 set datafile separator ','
@@ -43,4 +43,3 @@ plot '$csv' skip 1 using 1:(\$7 > 0 ? \$7 : 1/0) with lines lw 2 title 'surge sp
      0.374 with lines dt 2 title 'paper: 0.374 m/s steady at 0.6 N'
 unset multiplot
 GP
-echo "plot_fig10.sh: wrote $png"

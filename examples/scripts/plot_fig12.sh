@@ -1,40 +1,34 @@
 #!/bin/sh
 # Plots the CSVs written by examples/fig12_swimming into PNGs (Fig. 12 a-d of the paper).
-#   plot_fig12.sh [--install] PREFIX
-# reads PREFIXfig12ab_surge_yaw.csv, ..._planar.csv, PREFIXfig12c_forward.csv,
-# PREFIXfig12d_sinking.csv; writes PREFIXfig12ab_trajectory.png, PREFIXfig12b_speed.png,
-# PREFIXfig12cd_speed.png. Needs gnuplot (--install: apt-get install -y gnuplot-nox).
+#   plot_fig12.sh CSV_PREFIX PNG_PREFIX
+# reads CSV_PREFIXfig12ab_surge_yaw.csv, ..._planar.csv, CSV_PREFIXfig12c_forward.csv,
+# CSV_PREFIXfig12d_sinking.csv; writes PNG_PREFIXfig12ab_trajectory.png, PNG_PREFIXfig12b_speed.png,
+# PNG_PREFIXfig12cd_speed.png. Needs gnuplot (scripts/install-deps.sh installs gnuplot-nox).
 set -eu
-install=0
-if [ "${1:-}" = "--install" ]; then install=1; shift; fi
-if [ $# -ne 1 ]; then echo "usage: plot_fig12.sh [--install] PREFIX" >&2; exit 2; fi
+if [ $# -ne 2 ]; then echo "usage: plot_fig12.sh CSV_PREFIX PNG_PREFIX" >&2; exit 2; fi
 p=$1
+o=$2
 if ! command -v gnuplot >/dev/null 2>&1; then
-  if [ "$install" -eq 1 ]; then
-    apt-get install -y gnuplot-nox >/dev/null
-  else
-    echo "plot_fig12.sh: gnuplot not found; install it with 'apt-get install -y gnuplot-nox'" \
-         "or rerun with --install (no PNG written)" >&2
-    exit 3
-  fi
+  echo "plot_fig12.sh: gnuplot not found (scripts/install-deps.sh installs gnuplot-nox)" >&2
+  exit 3
 fi
-gnuplot <<GP
+gnuplot >/dev/null <<GP
 set terminal pngcairo size 800,700 noenhanced
 set datafile separator ','
-set output '${p}fig12ab_trajectory.png'
+set output '${o}fig12ab_trajectory.png'
 set title 'Fig. 12a: circle manoeuvre, F_L = 10 N, F_R = -5 N (x north, y east)'
 set xlabel 'y [m]'; set ylabel 'x [m]'; set size ratio -1; set key top left
 plot '${p}fig12ab_surge_yaw.csv' skip 1 using 3:2 with lines lw 2 title 'SurgeYaw (paper Eq. 4)', \
      '${p}fig12ab_planar.csv' skip 1 using 3:2 with lines lw 2 title 'Planar (Eq. 2-3)'
 set terminal pngcairo size 900,500 noenhanced
 set size noratio
-set output '${p}fig12b_speed.png'
+set output '${o}fig12b_speed.png'
 set title 'Fig. 12b: tangential speed in the circle manoeuvre'
 set xlabel 't [s]'; set ylabel 'speed [m/s]'
 plot '${p}fig12ab_surge_yaw.csv' skip 1 using 1:(sqrt(\$8**2+\$9**2)) with lines lw 2 title 'SurgeYaw', \
      '${p}fig12ab_planar.csv' skip 1 using 1:(sqrt(\$8**2+\$9**2)) with lines lw 2 title 'Planar', \
      1.079 with lines dt 2 title 'paper ODE45 1.079 m/s'
-set output '${p}fig12cd_speed.png'
+set output '${o}fig12cd_speed.png'
 set title 'Fig. 12c/d: forward (0.6 N) and sinking (2 N) speed'
 plot '${p}fig12c_forward.csv' skip 1 using 1:8 with lines lw 2 title 'forward u (Eq. 6)', \
      '${p}fig12d_sinking.csv' skip 1 using 1:10 with lines lw 2 title 'sinking w (Eq. 10)', \

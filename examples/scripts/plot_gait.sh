@@ -25,7 +25,7 @@ fi
 
 case "$kind" in
   fig14)
-    gnuplot <<GP
+    gnuplot >/dev/null <<GP
 set terminal pngcairo size 900,560 noenhanced
 set output '$png'
 set datafile separator ','
@@ -43,7 +43,7 @@ plot '$csv' skip 1 using 5:xticlabels(sprintf('%d,%d,%d', column(2), column(3), 
 GP
     ;;
   fig6)
-    gnuplot <<GP
+    gnuplot >/dev/null <<GP
 set terminal pngcairo size 900,560 noenhanced
 set output '$png'
 set datafile separator ','
@@ -62,4 +62,3 @@ GP
     exit 2
     ;;
 esac
-echo "plot_gait.sh: wrote $png"
