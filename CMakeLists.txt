@@ -109,6 +109,21 @@ if(LUMBRICUS_INSTALL)
           DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/lumbricus)
 endif()
 
+# The API reference (Doxygen): target `docs` writes build/docs/api/html; the test suite checks
+# that it builds with every warning an error (no undocumented public symbol).
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(LUMBRICUS_DOCS_DIR ${CMAKE_CURRENT_BINARY_DIR}/docs/api)
+  set(LUMBRICUS_DOCS_WARN_AS_ERROR NO)
+  configure_file(docs/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/docs/Doxyfile @ONLY)
+  set(LUMBRICUS_DOCS_WARN_AS_ERROR FAIL_ON_WARNINGS)
+  set(LUMBRICUS_DOCS_DIR ${CMAKE_CURRENT_BINARY_DIR}/docs/api-check)
+  configure_file(docs/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/docs/Doxyfile.check @ONLY)
+  add_custom_target(docs COMMAND Doxygen::doxygen ${CMAKE_CURRENT_BINARY_DIR}/docs/Doxyfile
+                    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                    COMMENT "API reference: ${CMAKE_CURRENT_BINARY_DIR}/docs/api/html/index.html")
+endif()
+
 # Examples first: the test suite checks the command-line tools from outside.
 if(LUMBRICUS_BUILD_EXAMPLES)
   add_subdirectory(examples)

@@ -245,3 +245,13 @@ if(TARGET autopilot AND TARGET mission)
   lumbricus_cli_test("mission bad guidance" 2 CMD ${ms} --waypoints "1,2,3" --guidance pid OUT "--guidance")
   lumbricus_cli_test("mission vertical refused" 2 CMD ${ms} --waypoints "1,2,3" --model vertical OUT "--model")
 endif()
+
+# The API reference builds with every Doxygen warning an error: no undocumented public symbol
+# (docs/Doxyfile.in; scripts/install-deps.sh installs doxygen).
+if(DOXYGEN_FOUND AND NOT LUMBRICUS_SANITIZE)
+  add_test(NAME "docs: the API reference has no undocumented public symbol"
+           COMMAND Doxygen::doxygen ${PROJECT_BINARY_DIR}/docs/Doxyfile.check
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties("docs: the API reference has no undocumented public symbol" PROPERTIES
+                       FAIL_REGULAR_EXPRESSION "warning:|error:")
+endif()

@@ -38,6 +38,7 @@ using SteadyTrial = SteadyTrialN<4>;
 
 /// @brief A straight forward run: F_L = F_R = X_T / 2, steady surge u; informs the X equation.
 /// @param X_T coupled force F_L + F_R [N]; @param u steady speed [m/s]
+/// @param label name of the trial in reports
 /// @note Fig. 12(c) of the paper (0.6 N -> 0.374 m/s with ODE45).
 [[nodiscard]] inline SteadyTrial forward_trial(double X_T, double u,
                                                std::string label = "forward") {
@@ -51,6 +52,7 @@ using SteadyTrial = SteadyTrialN<4>;
 
 /// @brief A straight sinking run: F_F = F_B = Z_T / 2, steady heave w (z down); informs the Z
 /// equation. @param Z_T coupled force F_F + F_B [N]; @param w steady speed [m/s]
+/// @param label name of the trial in reports
 /// @note Fig. 12(d) of the paper (2 N -> 0.234 m/s with ODE45).
 [[nodiscard]] inline SteadyTrial sinking_trial(double Z_T, double w,
                                                std::string label = "sinking") {
@@ -65,6 +67,7 @@ using SteadyTrial = SteadyTrialN<4>;
 /// @brief A steady circle with sway suppressed (the paper's Eq. 4 model): forces F_L, F_R,
 /// body velocity u and yaw rate r; informs the N equation, and the X equation if use_surge.
 /// @param F_L, F_R propeller forces [N]; @param u surge [m/s]; @param r yaw rate [rad/s]
+/// @param use_surge also use the X equation; @param label name of the trial in reports
 [[nodiscard]] inline SteadyTrial circle_trial_rate(double F_L, double F_R, double u, double r,
                                                    bool use_surge = true,
                                                    std::string label = "circle") {
@@ -83,6 +86,7 @@ using SteadyTrial = SteadyTrialN<4>;
 /// L_L = L_R), left otherwise.
 /// @param F_L, F_R propeller forces [N]; @param speed V [m/s]; @param diameter D > 0 [m]
 /// @param use_surge also use the X equation (its X_T = F_L + F_R against u)
+/// @param label name of the trial in reports
 /// @note Fig. 12(a)/(b) of the paper (F_L = 10 N, F_R = -5 N -> 1.079 m/s, 1.733 m, ODE45).
 [[nodiscard]] inline SteadyTrial circle_trial(double F_L, double F_R, double speed, double diameter,
                                               bool use_surge = true, std::string label = "circle") {
@@ -175,6 +179,7 @@ inline std::string canonical_damping_name(std::string_view name) {
 ///
 /// @param prior the model whose physics (mass, added mass, thrusters, other damping) holds
 /// @param trials steady trials; @param coefficients paper names ("X_uu", "Z_w|w|", "N_r|r|")
+/// @param options pose of the trials (options.eta) and the SVD's rank tolerance
 /// @throws invalid_parameter for an unknown or repeated name, no trial, a non-positive weight,
 /// a non-finite trial value, or an equation of a DOF the model does not have
 /// @note Identifies the paper's Eq. (3)/(8) coefficients from the steady states of Eq. (4),

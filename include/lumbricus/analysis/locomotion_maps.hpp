@@ -50,6 +50,7 @@ struct SweepOptions {
 /// slot: the results are bit-identical whatever the thread count. Allocates the result
 /// vector once.
 /// @param model a swimming model; @param forces the propeller forces of each cell [N]
+/// @param options thread count and the trim options of every cell
 template <class Model>
 [[nodiscard]] std::vector<TrimResult<Model>> trim_sweep(
     const Model& model, const std::vector<typename Model::force_type>& forces,
@@ -76,6 +77,7 @@ struct CoupledForceSpeed {
 /// sqrt(Z_w|w| / X_uu) at every force (2.92 for the fang2021 preset): horizontal always faster.
 /// @param horizontal model trimmed with (F/2, F/2, 0, 0); @param vertical model trimmed with
 /// (0, 0, F/2, F/2); @param coupled_forces the values of F [N]
+/// @param options thread count and the trim options of every point
 /// @note Fig. 13(a) of the paper.
 template <class HorizontalModel, class VerticalModel>
 [[nodiscard]] std::vector<CoupledForceSpeed> coupled_force_speeds(
@@ -108,8 +110,10 @@ struct TurningMapCell {
   double F_L = 0;                                 ///< left propeller force [N]
   double F_R = 0;                                 ///< right propeller force [N]
   TrimStatus status = TrimStatus::not_converged;  ///< trim outcome of the cell
-  double u = 0, v = 0, r = 0;  ///< steady surge [m/s], sway [m/s], yaw rate [rad/s]
-  TurningState turning;        ///< speed, diameter, log10 diameter, category, direction
+  double u = 0;                                   ///< steady surge [m/s]
+  double v = 0;                                   ///< steady sway [m/s]
+  double r = 0;                                   ///< steady yaw rate [rad/s]
+  TurningState turning;  ///< speed, diameter, log10 diameter, category, direction
   Stability stability = Stability::unknown;  ///< linear stability of the cell's steady state
 };
 
@@ -188,6 +192,7 @@ inline void write_csv(const std::vector<CoupledForceSpeed>& points, const std::s
 /// `spinning` cell (LD = -inf, the paper's infinitesimal region); F_L = F_R gives zero yaw
 /// moment (with L_L = L_R): a `straight` cell (LD = +inf, the infinite region).
 /// @param model the model; @param F_L, F_R grid values [N]; @param F_F, F_B vertical forces [N]
+/// @param options thread count and the trim options of every cell
 /// @note Fig. 13(b) and (c) of the paper.
 template <class Model>
 [[nodiscard]] TurningMap turning_map(const Model& model, std::vector<double> F_L,

@@ -71,6 +71,7 @@ struct TurningState {
 };
 
 /// @brief The turning circle of a full body velocity nu = [u v w p q r] (m/s, rad/s).
+/// @param nu body velocity [m/s, rad/s]
 /// @param zero_speed speeds V <= zero_speed count as zero [m/s]
 /// @param zero_rate yaw rates |r| <= zero_rate count as zero [rad/s]
 /// @note Fig. 13(b)/(c) of the paper; the circle of Fig. 12(a)/(b).
@@ -521,6 +522,7 @@ template <class Model>
 /// Deterministic: the result depends only on (model, f, options). Allocates only for a
 /// non-empty message (failures).
 /// @param model any SwimmingModel (double or float scalar); @param f propeller forces [N]
+/// @param options tolerances, iteration limits, Jacobian step and the reference pose
 /// @note Steady states of Eq. (4), (6), (9/10), (2-3), (7-8) and (1) of the paper.
 template <class Model>
 [[nodiscard]] TrimResult<Model> trim(const Model& model, const typename Model::force_type& f,

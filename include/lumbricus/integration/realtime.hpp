@@ -262,8 +262,9 @@ class RealtimeLoop {
     stats_.clear();
   }
 
-  /// @brief Runs `ticks` ticks. @param controller callable (t, const state_type&) ->
-  /// force_type [N]; @param observer callable (x, t) or (x, t, forces), called after each tick.
+  /// @brief Runs `ticks` ticks. @param ticks number of ticks; @param controller callable (t, const
+  /// state_type&) -> force_type [N]; @param observer callable (x, t) or (x, t, forces), called
+  /// after each tick.
   /// @throws simulation_error from Model::check (the loop's state is then the failed one).
   template <class Controller, class Observer = NullObserver>
   RealtimeReport run(std::uint64_t ticks, Controller&& controller, Observer&& observer = {}) {

@@ -93,6 +93,7 @@ struct SampledResult {
 /// @param period sample period T [s] (> 0, finite): the controller's own rate, independent of
 /// the integration step
 /// @param observer callable (x, t, u) or (x, t) at every sample instant and at t1
+/// @param options the plain stepper's step and the simulation's work bounds
 /// @throws invalid_parameter for a bad period or step; simulation_error from the state checks
 template <class Model, class Controller, class Stepper, class Observer = NullObserver>
 SampledResult<typename Model::state_type, typename Model::scalar_type> simulate_sampled(

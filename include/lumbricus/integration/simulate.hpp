@@ -141,6 +141,8 @@ long long checked_intervals(const Scalar& t0, const Scalar& t1, const Scalar& dt
 /// @param stepper any odeint stepper (held by reference; pass an lvalue to reuse its state)
 /// @param x0 initial state, @param t0 start [s], @param t1 end [s], @param dt step / output
 /// interval [s] (> 0)
+/// @param observer callable obs(x, t) at every observation time (NullObserver: none)
+/// @param options the work bounds (max_steps, min_relative_step, max_rejections)
 template <class System, class Stepper, class Observer>
 SimulationResult<typename std::decay_t<System>::state_type,
                  typename std::decay_t<System>::scalar_type>
@@ -287,6 +289,7 @@ auto simulate(
 
 /// @brief An observer that does nothing.
 struct NullObserver {
+  /// @brief Ignores (x, t).
   template <class State, class Scalar>
   void operator()(const State&, const Scalar&) const {}
 };

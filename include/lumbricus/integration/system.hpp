@@ -35,6 +35,7 @@ void check_force_size(const V& v) {
 template <class Force>
 struct ConstantInput {
   Force force;  ///< forces (F_L, F_R, F_F, F_B for the paper's robot) [N]
+  /// @brief The forces at any (t [s], x).
   template <class Scalar, class State>
   const Force& operator()(const Scalar& /*t*/, const State& /*x*/) const {
     return force;
@@ -45,6 +46,7 @@ struct ConstantInput {
 template <class Fn>
 struct ScheduledInput {
   Fn fn;  ///< callable (Scalar t) -> forces
+  /// @brief fn(t) [N] at time t [s], whatever the state.
   template <class Scalar, class State>
   decltype(auto) operator()(const Scalar& t, const State& /*x*/) const {
     return fn(t);
@@ -62,6 +64,7 @@ struct ScheduledInput {
 template <class Fn>
 struct FeedbackInput {
   Fn fn;  ///< callable (Scalar t, const state_type& x) -> forces
+  /// @brief fn(t, x) [N] at time t [s] and state x (called at every stage: must be pure).
   template <class Scalar, class State>
   decltype(auto) operator()(const Scalar& t, const State& x) const {
     return fn(t, x);
@@ -75,6 +78,7 @@ struct NoLoad {};
 template <class Scalar>
 struct ConstantLoad {
   Vector6<Scalar> load;  ///< tau_ext, body frame [N, N m]
+  /// @brief The load at any (t [s], x) [N, N m].
   template <class T, class State>
   const Vector6<Scalar>& operator()(const T& /*t*/, const State& /*x*/) const {
     return load;

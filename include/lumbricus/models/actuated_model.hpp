@@ -24,8 +24,10 @@ namespace lumbricus {
 /// |F_i| <= limit_i (infinity by default: exactly today's model). No state.
 template <class Scalar, int N>
 struct IdealThrusters {
-  /// @brief Number of thrusters; number of actuator states.
-  static constexpr int size = N, state_size = 0;
+  /// @brief Number of thrusters.
+  static constexpr int size = N;
+  /// @brief Number of actuator states (none).
+  static constexpr int state_size = 0;
   /// @brief Whether the delivered thrust depends on the inflow / the reaction torque acts.
   static constexpr bool uses_inflow = false;
   /// Per-thruster magnitude limit [N] (> 0; infinity: none).
@@ -62,8 +64,10 @@ struct IdealThrusters {
 /// and rate limits). Command: the thrust F_c [N].
 template <class Scalar, int N>
 struct LaggedThrusters {
-  /// @brief Number of thrusters; number of actuator states (one thrust level each).
-  static constexpr int size = N, state_size = N;
+  /// @brief Number of thrusters.
+  static constexpr int size = N;
+  /// @brief Number of actuator states (one thrust level each).
+  static constexpr int state_size = N;
   /// @brief The thrust does not depend on the inflow; no reaction torque.
   static constexpr bool uses_inflow = false;
   /// The lag of each thruster (T [s], |F| limit [N], rate limit [N/s]).
@@ -106,8 +110,10 @@ struct LaggedThrusters {
 /// axial inflow u_a relative to the water. Command: the rotor speed n_c [rev/s].
 template <class Scalar, int N>
 struct PropellerThrusters {
-  /// @brief Number of thrusters; number of actuator states (one rotor speed each).
-  static constexpr int size = N, state_size = N;
+  /// @brief Number of thrusters.
+  static constexpr int size = N;
+  /// @brief Number of actuator states (one rotor speed each).
+  static constexpr int state_size = N;
   /// @brief The thrust depends on the inflow; the reaction torque acts on the body.
   static constexpr bool uses_inflow = true;
   std::array<OpenWaterPropeller<Scalar>, static_cast<std::size_t>(N)>
@@ -219,11 +225,14 @@ class ActuatedModel {
   using swimming_model_type = Model;
   /// @brief The vehicle type.
   using vehicle_type = typename Model::vehicle_type;
-  /// @brief Number of thrusters and of fins.
-  static constexpr int num_thrusters = Thrusters::size, num_fins = Fins::size;
-  /// @brief Sizes of the swimming state and of the actuator states.
-  static constexpr int swimming_size = Model::state_size,
-                       actuator_size = Thrusters::state_size + Fins::size;
+  /// @brief Number of thrusters.
+  static constexpr int num_thrusters = Thrusters::size;
+  /// @brief Number of fins.
+  static constexpr int num_fins = Fins::size;
+  /// @brief Size of the swimming state (the first entries of the state).
+  static constexpr int swimming_size = Model::state_size;
+  /// @brief Size of the actuator states (thrusters, then fin angles) that follow it.
+  static constexpr int actuator_size = Thrusters::state_size + Fins::size;
   /// @brief Total state dimension.
   static constexpr int state_size = swimming_size + actuator_size;
   /// @brief Number of pose states (as the swimming model).
@@ -252,7 +261,8 @@ class ActuatedModel {
   /// @brief A copy whose left/right propellers unfold during [t_start, t_start + duration]: the
   /// thruster map is `propellers.at(s(t))` with the servo's cosine ramp s (as Transition's
   /// expansion), so the left/right propellers deliver s F (inflow and reaction torque scaled
-  /// alike). Four thrusters only. @param t_start [s] @param duration [s], > 0
+  /// alike). Four thrusters only. @param propellers the deployable layout (arms folded at
+  /// s = 0) @param t_start [s] @param duration [s], > 0
   [[nodiscard]] ActuatedModel with_expansion(const FourPropeller<scalar_type>& propellers,
                                              const scalar_type& t_start,
                                              const scalar_type& duration) const {

@@ -96,9 +96,12 @@ class SwimmingModel {
   using state_type = Eigen::Matrix<Scalar, state_size, 1>;
   /// @brief Global pose coordinates held in the state (Euler attitude), in x..psi order.
   static constexpr auto pose_index = detail::moved_pose_index<DofSet>();
-  /// @brief Whether each angle phi, theta, psi can change in this model.
-  static constexpr bool has_phi = DofSet::has(Dof::p), has_theta = DofSet::has(Dof::q),
-                        has_psi = DofSet::has(Dof::r);
+  /// @brief Whether the roll angle phi can change in this model.
+  static constexpr bool has_phi = DofSet::has(Dof::p);
+  /// @brief Whether the pitch angle theta can change in this model.
+  static constexpr bool has_theta = DofSet::has(Dof::q);
+  /// @brief Whether the yaw angle psi can change in this model.
+  static constexpr bool has_psi = DofSet::has(Dof::r);
   /// @brief Whether the Euler-rate matrix can become singular (theta with phi or psi).
   static constexpr bool euler_can_be_singular = !is_quaternion && has_theta && (has_phi || has_psi);
 

@@ -127,7 +127,8 @@ LaggedThrusters<Scalar, 4> fang2021_lagged_thrusters(
 }
 
 /// @brief The actuated robot: swimming model `Model` (e.g. SurgeYaw<>) on presets::fang2021
-/// with the given thruster actuators. @param current an ocean current (default none)
+/// with the given thruster actuators. @param thrusters the actuator set (ideal, lagged,
+/// propeller) @param current an ocean current (default none)
 template <class Model, class Thrusters>
 ActuatedModel<Model, Thrusters> fang2021_actuated(
     const Thrusters& thrusters, const Current<typename Model::scalar_type>& current = {}) {

@@ -59,23 +59,62 @@ namespace lumbricus {
 template <class Scalar>
 struct Damping {
   // Surge [N s/m], [N s^2/m^2], [N s^2 / rad^2], [N s^2/(m rad)]
-  Scalar X_u{0}, X_uu{0}, X_vv{0}, X_rr{0}, X_vr{0};
+  Scalar X_u{0};   ///< X_u: d_X += X_u u, force [N] (direct, >= 0)
+  Scalar X_uu{0};  ///< X_uu: d_X += X_uu u|u|, force [N] (direct, >= 0)
+  Scalar X_vv{0};  ///< X_vv: d_X += X_vv v^2, force [N]
+  Scalar X_rr{0};  ///< X_rr: d_X += X_rr r^2, force [N]
+  Scalar X_vr{0};  ///< X_vr: d_X += X_vr v r, force [N]
   // Sway
-  Scalar Y_v{0}, Y_r{0}, Y_v_absv{0}, Y_r_absr{0}, Y_v_absr{0};
+  Scalar Y_v{0};       ///< Y_v: d_Y += Y_v v, force [N] (direct, >= 0)
+  Scalar Y_r{0};       ///< Y_r: d_Y += Y_r r, force [N]
+  Scalar Y_v_absv{0};  ///< Y_v_absv: d_Y += Y_v_absv v|v|, force [N] (direct, >= 0)
+  Scalar Y_r_absr{0};  ///< Y_r_absr: d_Y += Y_r_absr r|r|, force [N]
+  Scalar Y_v_absr{0};  ///< Y_v_absr: d_Y += Y_v_absr v|r|, force [N]
   // Heave
-  Scalar Z_w{0}, Z_absw{0}, Z_q{0}, Z_w_absw{0}, Z_ww{0}, Z_w_absq{0}, Z_q_absq{0};
+  Scalar Z_w{0};       ///< Z_w: d_Z += Z_w w, force [N] (direct, >= 0)
+  Scalar Z_absw{0};    ///< Z_absw: d_Z += Z_absw |w|, force [N]
+  Scalar Z_q{0};       ///< Z_q: d_Z += Z_q q, force [N]
+  Scalar Z_w_absw{0};  ///< Z_w_absw: d_Z += Z_w_absw w|w|, force [N] (direct, >= 0)
+  Scalar Z_ww{0};      ///< Z_ww: d_Z += Z_ww w^2, force [N]
+  Scalar Z_w_absq{0};  ///< Z_w_absq: d_Z += Z_w_absq w|q|, force [N]
+  Scalar Z_q_absq{0};  ///< Z_q_absq: d_Z += Z_q_absq q|q|, force [N]
   // Roll [N m s/rad], [N m s^2/rad^2]
-  Scalar K_p{0}, K_p_absp{0};
+  Scalar K_p{0};       ///< K_p: d_K += K_p p, moment [N m] (direct, >= 0)
+  Scalar K_p_absp{0};  ///< K_p_absp: d_K += K_p_absp p|p|, moment [N m] (direct, >= 0)
   // Pitch
-  Scalar M_w{0}, M_absw{0}, M_q{0}, M_w_absw{0}, M_ww{0}, M_w_absq{0}, M_q_absq{0};
+  Scalar M_w{0};       ///< M_w: d_M += M_w w, moment [N m]
+  Scalar M_absw{0};    ///< M_absw: d_M += M_absw |w|, moment [N m]
+  Scalar M_q{0};       ///< M_q: d_M += M_q q, moment [N m] (direct, >= 0)
+  Scalar M_w_absw{0};  ///< M_w_absw: d_M += M_w_absw w|w|, moment [N m]
+  Scalar M_ww{0};      ///< M_ww: d_M += M_ww w^2, moment [N m]
+  Scalar M_w_absq{0};  ///< M_w_absq: d_M += M_w_absq w|q|, moment [N m]
+  Scalar M_q_absq{0};  ///< M_q_absq: d_M += M_q_absq q|q|, moment [N m] (direct, >= 0)
   // Yaw
-  Scalar N_v{0}, N_r{0}, N_v_absv{0}, N_r_absr{0}, N_v_absr{0};
+  Scalar N_v{0};       ///< N_v: d_N += N_v v, moment [N m]
+  Scalar N_r{0};       ///< N_r: d_N += N_r r, moment [N m] (direct, >= 0)
+  Scalar N_v_absv{0};  ///< N_v_absv: d_N += N_v_absv v|v|, moment [N m]
+  Scalar N_r_absr{0};  ///< N_r_absr: d_N += N_r_absr r|r|, moment [N m] (direct, >= 0)
+  Scalar N_v_absr{0};  ///< N_v_absr: d_N += N_v_absr v|r|, moment [N m]
   // Lift-type (speed-proportional) and cross-coupling terms (Fossen, Prestero), sign rule above
-  Scalar X_ww{0}, X_qq{0}, X_wq{0};
-  Scalar Y_uv{0}, Y_ur{0}, Y_wp{0}, Y_pq{0};
-  Scalar Z_uw{0}, Z_uq{0}, Z_vp{0}, Z_rp{0};
-  Scalar M_uw{0}, M_uq{0}, M_vp{0}, M_rp{0};
-  Scalar N_uv{0}, N_ur{0}, N_wp{0}, N_pq{0};
+  Scalar X_ww{0};  ///< X_ww: d_X += X_ww w^2, force [N]
+  Scalar X_qq{0};  ///< X_qq: d_X += X_qq q^2, force [N]
+  Scalar X_wq{0};  ///< X_wq: d_X += X_wq w q, force [N]
+  Scalar Y_uv{0};  ///< Y_uv: d_Y += Y_uv u v, force [N]
+  Scalar Y_ur{0};  ///< Y_ur: d_Y += Y_ur u r, force [N]
+  Scalar Y_wp{0};  ///< Y_wp: d_Y += Y_wp w p, force [N]
+  Scalar Y_pq{0};  ///< Y_pq: d_Y += Y_pq p q, force [N]
+  Scalar Z_uw{0};  ///< Z_uw: d_Z += Z_uw u w, force [N]
+  Scalar Z_uq{0};  ///< Z_uq: d_Z += Z_uq u q, force [N]
+  Scalar Z_vp{0};  ///< Z_vp: d_Z += Z_vp v p, force [N]
+  Scalar Z_rp{0};  ///< Z_rp: d_Z += Z_rp r p, force [N]
+  Scalar M_uw{0};  ///< M_uw: d_M += M_uw u w, moment [N m]
+  Scalar M_uq{0};  ///< M_uq: d_M += M_uq u q, moment [N m]
+  Scalar M_vp{0};  ///< M_vp: d_M += M_vp v p, moment [N m]
+  Scalar M_rp{0};  ///< M_rp: d_M += M_rp r p, moment [N m]
+  Scalar N_uv{0};  ///< N_uv: d_N += N_uv u v, moment [N m]
+  Scalar N_ur{0};  ///< N_ur: d_N += N_ur u r, moment [N m]
+  Scalar N_wp{0};  ///< N_wp: d_N += N_wp w p, moment [N m]
+  Scalar N_pq{0};  ///< N_pq: d_N += N_pq p q, moment [N m]
 
   /// @brief The damping vector d(nu_r) = D(nu_r) nu_r [N, N m]; the load is -d(nu_r).
   [[nodiscard]] Vector6<Scalar> force(const Vector6<Scalar>& nu) const {
@@ -198,9 +237,9 @@ struct Damping {
 
   /// One entry of the name table: paper name, member, whether it is a direct (own-DOF) term.
   struct Entry {
-    std::string_view name;
-    Scalar Damping::*member;
-    bool direct;
+    std::string_view name;    ///< the paper's name ("Y_v|v|")
+    Scalar Damping::*member;  ///< the member it names
+    bool direct;              ///< a DOF on its own velocity: must be >= 0
   };
   /// @brief Every coefficient with its paper name.
   static const std::array<Entry, 50>& table() {

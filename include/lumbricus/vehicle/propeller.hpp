@@ -14,7 +14,9 @@ namespace lumbricus {
 /// @brief A quadratic open-water coefficient c(J) = c0 + c1 J + c2 J^2 (K_T or K_Q) [-].
 template <class Scalar>
 struct PropellerCurve {
-  Scalar c0{0}, c1{0}, c2{0};  ///< coefficients of 1, J, J^2 [-]
+  Scalar c0{0};  ///< coefficient of 1 [-]
+  Scalar c1{0};  ///< coefficient of J [-]
+  Scalar c2{0};  ///< coefficient of J^2 [-]
   /// @brief c(J) at the advance ratio J [-].
   [[nodiscard]] Scalar operator()(const Scalar& J) const { return c0 + (c1 + c2 * J) * J; }
   /// @brief The same curve in another scalar type.

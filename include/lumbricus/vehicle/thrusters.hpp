@@ -102,8 +102,10 @@ ThrusterArray<Scalar, 4> four_propeller_layout(const Scalar& L_L, const Scalar& 
 /// the hull), full thrust once expanded. The vertical propellers are unaffected.
 template <class Scalar>
 struct FourPropeller {
-  Scalar L_L{0}, L_R{0};   ///< expanded arms of the left and right propellers [m]
-  Scalar L_F{0}, L_B{0};   ///< arms of the front and back propellers [m]
+  Scalar L_L{0};           ///< expanded arm of the left propeller [m]
+  Scalar L_R{0};           ///< expanded arm of the right propeller [m]
+  Scalar L_F{0};           ///< arm of the front propeller [m]
+  Scalar L_B{0};           ///< arm of the back propeller [m]
   Scalar L_contracted{0};  ///< arm of the left/right propellers when contracted [m]
 
   /// @brief The thruster map at deployment s in [0, 1] (1 = expanded, the swimming layout).
