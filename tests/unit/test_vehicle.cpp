@@ -487,3 +487,35 @@ TEST_CASE("inertia about the body origin is converted to the CG (parallel-axis t
   CHECK(b.inertia_cg().isApprox(Ig, 1e-14));
   CHECK(b.mass_matrix().isApprox(a.mass_matrix(), 1e-14));
 }
+
+TEST_CASE("the SPD check's smallest eigenvalue (Jacobi) against a known spectrum") {
+  // Q diag(l) Q^T with a random orthogonal Q (Householder reflections of random vectors):
+  // the smallest eigenvalue comes back to round-off, also for an indefinite or singular
+  // spectrum and for scales far from 1.
+  std::mt19937 g(7);
+  for (const double scale : {1e-9, 1.0, 1e12}) {
+    for (const double lmin : {3.0, 1e-7, 0.0, -2.5}) {
+      const Vector6<double> l(lmin, 4.0, 9.0, 10.0, 55.0, 120.0);
+      Matrix6<double> Q = Matrix6<double>::Identity();
+      for (int k = 0; k < 3; ++k) {
+        const Vector6<double> v = random_vector(g).normalized();
+        Q = (Matrix6<double>::Identity() - 2.0 * v * v.transpose()) * Q;
+      }
+      const Matrix6<double> A = scale * (Q * l.asDiagonal() * Q.transpose());
+      const double got = detail::smallest_symmetric_eigenvalue<6>(A);
+      CHECK(got == Approx(scale * lmin).epsilon(1e-12).scale(scale * 120.0));
+    }
+  }
+  // The checks it serves: definite accepted, semi-definite only where allowed, by name.
+  const Matrix6<double> I = Matrix6<double>::Identity();
+  const auto spd = [](const Matrix6<double>& M, bool semi) {
+    return error_of([&] { detail::require_spd<double, 6>(M, "M", semi); });
+  };
+  CHECK(spd(I, false) == "no error");
+  Matrix6<double> S = I;
+  S(2, 2) = 0.0;
+  CHECK(spd(S, true) == "no error");
+  CHECK(spd(S, false).find("M: must be symmetric positive definite") != std::string::npos);
+  S(2, 2) = -1.0;
+  CHECK(spd(S, true).find("semi-definite (smallest eigenvalue -1") != std::string::npos);
+}

@@ -2,7 +2,8 @@
 /// @file
 /// @brief Rigid-body mass properties: mass, inertia about the centre of gravity, CG offset.
 
-#include <Eigen/Eigenvalues>
+#include <cmath>
+
 #include <lumbricus/core/error.hpp>
 #include <lumbricus/core/types.hpp>
 #include <lumbricus/vehicle/coriolis.hpp>
@@ -10,6 +11,45 @@
 namespace lumbricus {
 
 namespace detail {
+/// Smallest eigenvalue of a symmetric N x N matrix (N <= 6 here) by cyclic Jacobi rotations on
+/// a copy scaled to unit size: plain loops, accurate to round-off, and far cheaper to compile
+/// than Eigen's SelfAdjointEigenSolver (which cost ~5 s in every translation unit).
+template <int N>
+double smallest_symmetric_eigenvalue(Eigen::Matrix<double, N, N> A) {
+  double scale = 0.0;
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) scale = std::fmax(scale, std::fabs(A(i, j)));
+  if (scale == 0.0) return 0.0;
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) A(i, j) /= scale;
+  for (int sweep = 0; sweep < 64; ++sweep) {  // converges quadratically: ~6 sweeps for N = 6
+    double off = 0.0;
+    for (int p = 0; p < N; ++p)
+      for (int q = p + 1; q < N; ++q) off += A(p, q) * A(p, q);
+    if (off < 1e-34) break;
+    for (int p = 0; p < N; ++p)
+      for (int q = p + 1; q < N; ++q) {
+        if (A(p, q) == 0.0) continue;
+        const double theta = (A(q, q) - A(p, p)) / (2.0 * A(p, q));
+        const double t = (theta >= 0 ? 1.0 : -1.0) / (std::fabs(theta) + std::hypot(theta, 1.0));
+        const double c = 1.0 / std::sqrt(t * t + 1.0), s = t * c;
+        for (int k = 0; k < N; ++k) {  // A <- A J
+          const double akp = A(k, p), akq = A(k, q);
+          A(k, p) = c * akp - s * akq;
+          A(k, q) = s * akp + c * akq;
+        }
+        for (int k = 0; k < N; ++k) {  // A <- J^T A
+          const double apk = A(p, k), aqk = A(q, k);
+          A(p, k) = c * apk - s * aqk;
+          A(q, k) = s * apk + c * aqk;
+        }
+      }
+  }
+  double lmin = A(0, 0);
+  for (int i = 1; i < N; ++i) lmin = std::fmin(lmin, A(i, i));
+  return lmin * scale;
+}
+
 /// Throws unless M is symmetric (relative tolerance 1e-9) and positive definite.
 template <class Scalar, int N>
 void require_spd(const Eigen::Matrix<Scalar, N, N>& M, std::string_view parameter,
@@ -23,8 +63,8 @@ void require_spd(const Eigen::Matrix<Scalar, N, N>& M, std::string_view paramete
   const double scale = Md.cwiseAbs().maxCoeff();
   if ((Md - Md.transpose()).cwiseAbs().maxCoeff() > 1e-9 * (scale > 0 ? scale : 1.0))
     throw invalid_parameter(parameter, "must be symmetric");
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> es(Md);
-  const double lmin = es.eigenvalues().minCoeff();
+  const Eigen::Matrix<double, N, N> sym = 0.5 * (Md + Md.transpose());
+  const double lmin = smallest_symmetric_eigenvalue<N>(sym);
   if (allow_semidefinite ? (lmin < -1e-12 * (scale > 0 ? scale : 1.0)) : !(lmin > 0.0))
     throw invalid_parameter(parameter, std::string("must be symmetric positive ") +
                                            (allow_semidefinite ? "semi-definite" : "definite") +
