@@ -2,6 +2,9 @@
 // each file error once, sign conventions and gz-sim names; REMUS numbers against the thesis.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <vector>
+
 #include <lumbricus/external/json/vehicle_file.hpp>
 #include <lumbricus/lumbricus.hpp>
 #include <lumbricus/presets/remus100.hpp>
@@ -223,4 +226,40 @@ TEST_CASE("REMUS 100: steady forward speed at the nominal propeller thrust, and 
   const auto turn = simulate(rudder, steppers::rk4<P>{}, x0, 0.0, 10.0, 1e-2, NullObserver{}).state;
   CHECK(turn(5) < 0.0);
   CHECK(turn(2) < -0.1);
+}
+
+TEST_CASE("REMUS 100: the straight line's sway-yaw eigenvalues are the thesis coefficients' own") {
+  // Linearised about the cruise (v = r = 0, u = U) the thesis's sway and yaw equations are
+  //   [m - Y_vdot, -Y_rdot; -N_vdot, Izz - N_rdot] [v_dot; r_dot]
+  //     = [Y_uv U, (Y_ur - m) U; N_uv U, N_ur U] [v; r]
+  // (the quadratic terms have zero slope at 0). With the table's values this pair has one
+  // positive eigenvalue (+1.02 1/s at 1.54 m/s): the combined Munk moment N_uv dominates
+  // the yaw damping N_ur, so the coefficient set itself is directionally unstable, and the
+  // library's Jacobian must say so, eigenvalue for eigenvalue.
+  using D = presets::Remus100Data;
+  const auto v = presets::remus100<double>();
+  const auto s = analysis::trim(Planar<double, 3>(v), Vector3<double>(D::X_prop, 0, 0));
+  REQUIRE(s.converged());
+  const double U = s.nu(0);
+  Eigen::Matrix2d M2, A2;
+  M2 << D::mass - D::Y_vdot, -D::Y_rdot, -D::N_vdot, D::Izz - D::N_rdot;
+  A2 << D::Y_uv * U, (D::Y_ur - D::mass) * U, D::N_uv * U, D::N_ur * U;
+  const Eigen::Matrix2d K = M2.inverse() * A2;
+  const double tr = K.trace(), det = K.determinant();
+  const double disc = std::sqrt(tr * tr / 4 - det);  // real: det < 0
+  const double l_plus = tr / 2 + disc, l_minus = tr / 2 - disc;
+  CHECK(l_plus == Approx(1.024).epsilon(2e-3));  // 1/s, at U = 1.5436 m/s
+  // Surge decouples: -2 |X_u|u|| U / (m - X_udot).
+  const double l_surge = 2 * D::X_uabsu * U / (D::mass - D::X_udot);
+  std::vector<double> got;
+  for (int i = 0; i < s.eigenvalues.size(); ++i) {
+    CHECK(std::abs(s.eigenvalues(i).imag()) < 1e-9);
+    got.push_back(s.eigenvalues(i).real());
+  }
+  std::sort(got.begin(), got.end());
+  REQUIRE(got.size() == 3);
+  std::vector<double> want{l_minus, l_surge, l_plus};
+  std::sort(want.begin(), want.end());
+  for (int i = 0; i < 3; ++i) CHECK(got[i] == Approx(want[i]).epsilon(1e-4));  // FD Jacobian
+  CHECK(s.stability == analysis::Stability::unstable);
 }

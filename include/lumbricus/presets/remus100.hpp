@@ -56,7 +56,11 @@
 /// axial drag at the nominal forward speed, u = sqrt(X_prop / -X_u|u|) = 1.5436 m/s (the model's
 /// steady state at the nominal setting: test). The turning response (rudder step) the thesis
 /// compares with field data only as plots; the library's steady turns are reported in
-/// docs/vehicles.md without a claim of agreement.
+/// docs/vehicles.md without a claim of agreement. The straight line at that speed is
+/// directionally unstable (sway-yaw eigenvalue about +1.0 1/s): this is the thesis's own
+/// coefficient set (the combined Munk moment N_uv outweighs the yaw damping N_ur; the 2 x 2
+/// closed form from the table's values gives the same eigenvalues as the library: test), so
+/// the heading of this model needs a closed loop.
 
 #include <cmath>
 
@@ -76,20 +80,44 @@ struct Remus100Data {
   static constexpr double length = 1.33;     ///< [m]
   static constexpr double diameter = 0.191;  ///< [m]
   // Added mass [kg, kg m/rad, kg m^2/rad]
-  static constexpr double X_udot = -0.93, Y_vdot = -35.5, Z_wdot = -35.5, K_pdot = -0.0141,
-                          M_qdot = -4.88, N_rdot = -4.88, Y_rdot = 1.93, Z_qdot = -1.93,
-                          M_wdot = -1.93, N_vdot = 1.93;
+  static constexpr double X_udot = -0.93;    ///< added mass [kg]
+  static constexpr double Y_vdot = -35.5;    ///< added mass [kg]
+  static constexpr double Z_wdot = -35.5;    ///< added mass [kg]
+  static constexpr double K_pdot = -0.0141;  ///< added mass [kg m^2/rad]
+  static constexpr double M_qdot = -4.88;    ///< added mass [kg m^2/rad]
+  static constexpr double N_rdot = -4.88;    ///< added mass [kg m^2/rad]
+  static constexpr double Y_rdot = 1.93;     ///< added mass [kg m/rad]
+  static constexpr double Z_qdot = -1.93;    ///< added mass [kg m/rad]
+  static constexpr double M_wdot = -1.93;    ///< added mass [kg m]
+  static constexpr double N_vdot = 1.93;     ///< added mass [kg m]
   // Drag [kg/m, kg m/rad^2, kg, kg m^2/rad^2]
-  static constexpr double X_uabsu = -1.62, Y_vabsv = -131.0, Z_wabsw = -131.0, Y_rabsr = 0.632,
-                          Z_qabsq = -0.632, M_wabsw = 3.18, N_vabsv = -3.18, M_qabsq = -9.40,
-                          N_rabsr = -9.40, K_pabsp = -0.00130;
+  static constexpr double X_uabsu = -1.62;     ///< drag [kg/m]
+  static constexpr double Y_vabsv = -131.0;    ///< drag [kg/m]
+  static constexpr double Z_wabsw = -131.0;    ///< drag [kg/m]
+  static constexpr double Y_rabsr = 0.632;     ///< drag [kg m/rad^2]
+  static constexpr double Z_qabsq = -0.632;    ///< drag [kg m/rad^2]
+  static constexpr double M_wabsw = 3.18;      ///< drag [kg]
+  static constexpr double N_vabsv = -3.18;     ///< drag [kg]
+  static constexpr double M_qabsq = -9.40;     ///< drag [kg m^2/rad^2]
+  static constexpr double N_rabsr = -9.40;     ///< drag [kg m^2/rad^2]
+  static constexpr double K_pabsp = -0.00130;  ///< drag [kg m^2/rad^2]
   // Combined coefficients (added mass + body lift + fin lift) [kg/m, kg/rad, kg, kg m/rad]
-  static constexpr double Y_uv = -28.6, Z_uw = -28.6, Y_ur = 5.22, Z_uq = -5.22, M_uw = 24.0,
-                          N_uv = -24.0, M_uq = -2.00, N_ur = -2.00;
+  static constexpr double Y_uv = -28.6;  ///< combined (added mass + lift) [kg/m]
+  static constexpr double Z_uw = -28.6;  ///< combined (added mass + lift) [kg/m]
+  static constexpr double Y_ur = 5.22;   ///< combined (added mass + lift) [kg/rad]
+  static constexpr double Z_uq = -5.22;  ///< combined (added mass + lift) [kg/rad]
+  static constexpr double M_uw = 24.0;   ///< combined (added mass + lift) [kg]
+  static constexpr double N_uv = -24.0;  ///< combined (added mass + lift) [kg]
+  static constexpr double M_uq = -2.00;  ///< combined (added mass + lift) [kg m/rad]
+  static constexpr double N_ur = -2.00;  ///< combined (added mass + lift) [kg m/rad]
   // Fin lift [kg/(m rad), kg/rad]
-  static constexpr double Y_uudr = 9.64, Z_uuds = -9.64, N_uudr = -6.15, M_uuds = -6.15;
+  static constexpr double Y_uudr = 9.64;   ///< fin lift [kg/(m rad)]
+  static constexpr double Z_uuds = -9.64;  ///< fin lift [kg/(m rad)]
+  static constexpr double N_uudr = -6.15;  ///< fin lift [kg/rad]
+  static constexpr double M_uuds = -6.15;  ///< fin lift [kg/rad]
   // Propeller at the nominal setting [N, N m]
-  static constexpr double X_prop = 3.86, K_prop = -0.543;
+  static constexpr double X_prop = 3.86;    ///< propeller, nominal [N]
+  static constexpr double K_prop = -0.543;  ///< propeller, nominal [N m]
   /// The fins' station x_fin = N_uudr / Y_uudr [m].
   static constexpr double x_fin = N_uudr / Y_uudr;
 };
