@@ -9,6 +9,7 @@
 // flag, exit code 2.
 #include <lumbricus/core/csv_file.hpp>
 #include <lumbricus/gait.hpp>
+#include <lumbricus/presets/fang2021/gait.hpp>
 
 #include <cstdint>
 #include <cstdio>

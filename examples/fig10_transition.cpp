@@ -4,7 +4,7 @@
 // Fig. 12c). The paper gives the sequence, not numbers: crawl in the pipe at moments A, B, C,
 // propellers expanded at D, swimming forward until E. Prints the located event times and the
 // table of the five moments; the scenario's assumptions are listed in
-// include/lumbricus/multimode/fang2021_transition.hpp.
+// include/lumbricus/presets/fang2021/transition.hpp (the summary: support/paper_transition.hpp).
 //
 //   fig10_transition [--swim SECONDS] [--csv FILE] [--png FILE]     (--swim in [0, 3600])
 //
@@ -20,6 +20,7 @@
 #include <string>
 
 #include "support/cli.hpp"
+#include "support/paper_transition.hpp"
 #include "support/plot.hpp"
 
 namespace {
@@ -49,7 +50,7 @@ int run(int argc, char** argv) {
   using Model = lumbricus::SurgeYaw<double>;
   const lumbricus::Transition<Model> mission = fig10::transition<Model>(swim);
   const auto tr = mission.run(fig10::forward_forces());
-  const fig10::Fig10Summary summary = fig10::fig10_summary<Model>(swim);
+  const paper::Fig10Summary summary = paper::fig10_summary<Model>(swim);
 
   std::printf("Fig. 10: crawl out of the %.1f m pipe, expand, swim (SurgeYaw, rk4, h = %.2f s)\n",
               fig10::pipe_length, fig10::sample_interval);

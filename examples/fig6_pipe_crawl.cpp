@@ -8,6 +8,7 @@
 // --png draws the PNG with gnuplot (examples/scripts/plot_gait.sh); a PNG that cannot be drawn
 // fails the run (exit 1).
 #include <lumbricus/gait.hpp>
+#include <lumbricus/presets/fang2021/gait.hpp>
 
 #include <cstdio>
 #include <filesystem>

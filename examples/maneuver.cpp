@@ -50,7 +50,7 @@ relative to the water at the origin.
   --actuators  ideal (default: thrust = --thrust, instantly), lag (first-order thrust lag with a
                magnitude limit) or propeller (propellers and motors; --thrust is turned into
                rotor-speed commands by the static curve at zero inflow); lag and propeller use
-               presets/fang2021_actuators.hpp and the rk4 or dopri5 stepper; the CSV then
+               presets/fang2021/actuators.hpp and the rk4 or dopri5 stepper; the CSV then
                appends F_L,F_R,F_F,F_B, the delivered thrust [N]
   --time-constant  lag of the thrust level or of the motor [s], > 0 (default 0.1)
   --max-thrust per-propeller thrust limit [N], > 0 (ideal: clamps --thrust; lag: |F| limit,

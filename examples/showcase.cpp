@@ -10,9 +10,11 @@
 #include <lumbricus/analysis.hpp>
 #include <lumbricus/gait.hpp>
 #include <lumbricus/multimode.hpp>
+#include <lumbricus/presets.hpp>
 
 #include "support/cli.hpp"
 #include "support/paper_swimming.hpp"
+#include "support/paper_transition.hpp"
 
 namespace {
 std::vector<table::Row> crawling_rows() {
@@ -36,7 +38,7 @@ std::vector<table::Row> crawling_rows() {
 
 std::vector<table::Row> transition_rows() {
   namespace g = lumbricus::fang2021_gait;
-  const auto f = lumbricus::fang2021_transition::fig10_summary<>(30.0);
+  const auto f = paper::fig10_summary<>(30.0);
   return {
       {"Fig. 10 crawl speed before the exit, (1,1,1)", 1000 * g::measured_speed,
        1000 * f.crawl_speed, "mm/s",

@@ -255,3 +255,7 @@ if(DOXYGEN_FOUND AND NOT LUMBRICUS_SANITIZE)
   set_tests_properties("docs: the API reference has no undocumented public symbol" PROPERTIES
                        FAIL_REGULAR_EXPRESSION "warning:|error:")
 endif()
+
+# The floors of the house: every header includes only its own floor or below (layering.sh).
+add_test(NAME "layering: every header includes only its own floor or below"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/layering.sh ${PROJECT_SOURCE_DIR}/include)

@@ -122,7 +122,7 @@ std::optional<Summary> run_named(const std::string& model, const Options& o);
 
 /// As run_named, with the actuator dynamics of o.actuators ("lag": the preset's thrust-level
 /// lag, "propeller": propellers and motors, --thrust turned into rotor speeds by the static
-/// curve) on presets::fang2021 (presets/fang2021_actuators.hpp). The CSV appends the delivered
+/// curve) on presets::fang2021 (presets/fang2021/actuators.hpp). The CSV appends the delivered
 /// thrust F_L,F_R,F_F,F_B [N]. Compiled once, in support/swim_actuated.cpp (rk4 and dopri5).
 std::optional<Summary> run_actuated_named(const std::string& model, const Options& o);
 

@@ -2,10 +2,11 @@
 /// @file
 /// @brief Module umbrella: the in-pipe peristaltic gait (docs/theory.md section 7): gait policy and
 /// value, Eq. (11), the schedule, servo profiles, the time-resolved kinematics, the belt-arc
-/// segment geometry, the anchoring check, the pipe crawler and the paper's crawling numbers.
+/// segment geometry, the anchoring check, the pipe crawler. The paper's crawling numbers:
+/// <lumbricus/presets/fang2021/gait.hpp>.
 
 #include <lumbricus/gait/anchoring.hpp>
-#include <lumbricus/gait/fang2021_gait.hpp>
+#include <lumbricus/gait/crossing.hpp>
 #include <lumbricus/gait/gait.hpp>
 #include <lumbricus/gait/kinematics.hpp>
 #include <lumbricus/gait/pipe_crawler.hpp>

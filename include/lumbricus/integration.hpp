@@ -2,7 +2,6 @@
 /// @file
 /// @brief Module umbrella: odeint bridge, systems and inputs, simulate(), sampled-data control,
 /// observers.
-#include <lumbricus/integration/circle_fit.hpp>
 #include <lumbricus/integration/observers.hpp>
 #include <lumbricus/integration/odeint.hpp>
 #include <lumbricus/integration/realtime.hpp>

@@ -4,14 +4,10 @@
 /// The umbrella header: every module except optional adapters.
 #include <lumbricus/analysis.hpp>
 #include <lumbricus/control.hpp>
-#include <lumbricus/core/error.hpp>
-#include <lumbricus/core/rotation.hpp>
-#include <lumbricus/core/types.hpp>
+#include <lumbricus/core.hpp>
 #include <lumbricus/gait.hpp>
 #include <lumbricus/integration.hpp>
 #include <lumbricus/models.hpp>
 #include <lumbricus/multimode.hpp>
-#include <lumbricus/presets/fang2021.hpp>
-#include <lumbricus/presets/fang2021_actuators.hpp>
-#include <lumbricus/presets/remus100.hpp>
+#include <lumbricus/presets.hpp>
 #include <lumbricus/vehicle.hpp>

@@ -1,11 +1,9 @@
 #pragma once
 /// @file
 /// @brief Module umbrella: the multi-mode transition (docs/theory.md section 8, Fig. 10 of the
-/// paper): modes, located crawl events, the crawl -> expand -> swim mission, its CSV output and
-/// the paper's scenario.
+/// paper): modes, located crawl events, the crawl -> expand -> swim mission, its CSV output. The
+/// paper's scenario: <lumbricus/presets/fang2021/transition.hpp>.
 
-#include <lumbricus/multimode/crossing.hpp>
 #include <lumbricus/multimode/csv.hpp>
-#include <lumbricus/multimode/fang2021_transition.hpp>
 #include <lumbricus/multimode/mode.hpp>
 #include <lumbricus/multimode/transition.hpp>

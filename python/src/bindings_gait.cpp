@@ -2,6 +2,7 @@
 // servo ramp) evaluated over numpy time arrays in C++, the pipe crawler and the paper's
 // crawling numbers.
 #include <lumbricus/gait.hpp>
+#include <lumbricus/presets/fang2021/gait.hpp>
 
 #include "common.hpp"
 

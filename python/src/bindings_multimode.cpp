@@ -1,8 +1,8 @@
 // The crawl -> expand -> swim transition of Fig. 10 from Python: the paper's scenario
 // (fang2021_transition) with every number of its setup overridable, any swimming model with
 // the surge DOF; the swimming phase with rk4 at the sample interval (as Transition::run).
-#include <lumbricus/multimode/fang2021_transition.hpp>
 #include <lumbricus/multimode/transition.hpp>
+#include <lumbricus/presets/fang2021/transition.hpp>
 
 #include "common.hpp"
 

@@ -2,6 +2,7 @@
 // against an independent step-by-step simulation that holds the anchors, belt-arc geometry,
 // anchoring, and the paper's stroke efficiency.
 #include <lumbricus/gait.hpp>
+#include <lumbricus/presets/fang2021/gait.hpp>
 
 #include <doctest/doctest.h>
 

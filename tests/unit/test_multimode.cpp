@@ -15,6 +15,7 @@
 #include <vector>
 
 // Counts heap allocations, to show that sampling does not allocate (the main comes linked in).
+#include "../../examples/support/paper_transition.hpp"
 #include "../support/allocation_counter.hpp"
 
 using namespace lumbricus;
@@ -457,7 +458,7 @@ TEST_CASE("transition: CSV has the documented header and one line per sample") {
 }
 
 TEST_CASE("fig10: the paper's scenario") {
-  const fang2021_transition::Fig10Summary s = fang2021_transition::fig10_summary();
+  const paper::Fig10Summary s = paper::fig10_summary();
   // 1.13 m to crawl at the fitted 7.133 mm/s, servo-profile resolved.
   const double P = fang2021_gait::stroke_efficiency * fang2021_gait::stroke * 4 / 6;
   CHECK(s.exit_time == doctest::Approx(analytic_crossing(1.13, P, 1.0, true)).epsilon(1e-12));

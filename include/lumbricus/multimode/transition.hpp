@@ -44,6 +44,7 @@
 
 #include <lumbricus/core/error.hpp>
 #include <lumbricus/core/types.hpp>
+#include <lumbricus/gait/crossing.hpp>
 #include <lumbricus/gait/kinematics.hpp>
 #include <lumbricus/gait/pipe_crawler.hpp>
 #include <lumbricus/gait/servo_profile.hpp>
@@ -51,7 +52,6 @@
 #include <lumbricus/integration/simulate.hpp>
 #include <lumbricus/integration/system.hpp>
 #include <lumbricus/models/swimming_model.hpp>
-#include <lumbricus/multimode/crossing.hpp>
 #include <lumbricus/multimode/mode.hpp>
 #include <lumbricus/vehicle/current.hpp>
 #include <lumbricus/vehicle/thrusters.hpp>
