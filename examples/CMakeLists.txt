@@ -15,7 +15,8 @@ lumbricus_use_pch(lumbricus_example_trim)
 
 # The closed loop (support/closed_loop.cpp: sensors, guidance, autopilots, allocation for four
 # models) is compiled once for the autopilot and mission tools and the closed-loop example.
-add_library(lumbricus_example_control STATIC support/closed_loop.cpp)
+add_library(lumbricus_example_control STATIC support/closed_loop.cpp
+                                               support/closed_loop_actuated.cpp)
 target_link_libraries(lumbricus_example_control PUBLIC lumbricus_example_support)
 lumbricus_use_pch(lumbricus_example_control)
 

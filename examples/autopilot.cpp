@@ -1,8 +1,9 @@
-// autopilot: set-point steps of the fang2021 robot's autopilots from rest.
+// autopilot: set-point steps of the fang2021 robot's autopilots (or a vehicle file's) from rest.
 //
 //   autopilot [--model six-dof|six-dof-quat|planar|vertical] [--heading DEG] [--depth M]
-//             [--speed U] [--duration S] [--rate HZ] [--current CX,CY,CZ]
-//             [--actuators ideal|lag|propeller] [--noise SEED] [--csv FILE] [--png FILE]
+//             [--speed U] [--duration S] [--rate HZ] [--current CX,CY,CZ] [--vehicle FILE]
+//             [--actuators ideal|lag|propeller] [--time-constant T] [--max-thrust F]
+//             [--noise SEED] [--csv FILE] [--png FILE]
 //
 // Prints, for each commanded channel, the rise time, overshoot, 2 % settling time and final
 // error. Exit codes: 0 success, 2 bad arguments (one line on stderr naming the flag), 1 the
@@ -15,15 +16,17 @@
 #include "support/png_plot.hpp"
 
 namespace {
-constexpr const char* usage =
+const std::string usage = std::string(
     R"(usage: autopilot [--model six-dof|six-dof-quat|planar|vertical] [--heading DEG] [--depth M]
-                 [--speed U] [--duration S] [--rate HZ] [--current CX,CY,CZ]
-                 [--actuators ideal|lag|propeller] [--noise SEED] [--csv FILE] [--png FILE]
+                 [--speed U] [--duration S] [--rate HZ] [--current CX,CY,CZ] [--vehicle FILE]
+                 [--actuators ideal|lag|propeller] [--time-constant T] [--max-thrust F]
+                 [--noise SEED] [--csv FILE] [--png FILE]
 
-Steps the autopilots of the paper's robot (lumbricus::presets::fang2021) from rest at the
-origin: sensors -> autopilots (gains placed on the model) -> thrust allocation -> propellers,
-sampled at --rate, integrated by rk4 at 0.01 s. Every DOF the model can control is held (heading
-0, depth 0, pitch level, speed 0) unless commanded.
+Steps the autopilots of the paper's robot (lumbricus::presets::fang2021), or of a vehicle file,
+from rest at the origin: sensors -> autopilots (gains placed on the model of the vehicle) ->
+thrust allocation (the vehicle's thrusters) -> actuators, sampled at --rate (zero-order hold),
+integrated by rk4 at 0.01 s. Every DOF the model can control is held (heading 0, depth 0, pitch
+level, speed 0) unless commanded.
   --model      six-dof (default) | six-dof-quat | planar | vertical
   --heading    heading set-point [deg] (north 0, east 90); needs yaw (not vertical)
   --depth      depth set-point [m] (down positive); needs heave (not planar)
@@ -31,16 +34,16 @@ sampled at --rate, integrated by rk4 at 0.01 s. Every DOF the model can control 
   --duration   simulated time [s] (default 120)
   --rate       controller sample rate [Hz] (default 10, at most 100)
   --current    water velocity in the global frame [m/s] (default 0,0,0)
-  --actuators  ideal (default; forces as commanded). lag and propeller need the actuator
-               models, which this build does not have: refused.
-  --noise      sensor noise and bias seed (SensorSpec::typical()); default: exact sensors
+)" + closed_loop::actuator_flags_help(15) +
+    R"(  --noise      sensor noise and bias seed (SensorSpec::typical()); default: exact sensors
   --csv        write t,x,y,z,phi,theta,psi,u,v,w,p,q,r,F_L,F_R,F_F,F_B,psi_ref,z_ref,u_ref
-               (SI units, angles in rad; *_ref are the set-points) to FILE
+               (SI units, angles in rad; F_*: delivered thrust; *_ref are the set-points) to
+               FILE
   --png        plot the step responses (fraction of each step against time) to FILE
 At least one of --heading, --depth, --speed is required.
 Output: per commanded channel, rise time (10-90 %), overshoot, 2 % settling time, final error.
 Exit codes: 0 success, 2 bad arguments, 1 the run failed.
-)";
+)");
 
 struct Channel {
   const char* name;
@@ -62,7 +65,8 @@ int main(int argc, char** argv) {
   try {
     cli::Args args(argc, argv,
                    {"--model", "--heading", "--depth", "--speed", "--duration", "--rate",
-                    "--current", "--actuators", "--noise", "--csv", "--png"},
+                    "--current", "--vehicle", "--actuators", "--time-constant", "--max-thrust",
+                    "--noise", "--csv", "--png"},
                    {"--help"});
     if (args.help()) {
       std::cout << usage;
@@ -104,12 +108,13 @@ int main(int argc, char** argv) {
   const auto run = closed_loop::run_or_report("autopilot", o, code);
   if (!run) return code;
   const closed_loop::Result& r = *run;
+  closed_loop::warn_roll("autopilot", o, r);
   std::vector<Channel> channels;
   if (o.speed) channels.push_back({"speed", "m/s", 1.0, *o.speed, 0});
   if (o.heading) channels.push_back({"heading", "deg", 180.0 / std::numbers::pi, *o.heading, 1});
   if (o.depth) channels.push_back({"depth", "m", 1.0, *o.depth, 2});
-  std::cout << "model: " << o.model << ", rate " << o.rate << " Hz, " << o.duration << " s"
-            << (o.seed ? ", sensor noise" : "") << '\n';
+  std::cout << "model: " << o.model << ", actuators " << o.actuators << ", rate " << o.rate
+            << " Hz, " << o.duration << " s" << (o.seed ? ", sensor noise" : "") << '\n';
   std::vector<double> t;
   for (const auto& row : r.rows) t.push_back(row.t);
   png_plot::Canvas canvas(900, 500, 0.0, o.duration, -0.2, 1.4, false);

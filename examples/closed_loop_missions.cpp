@@ -1,8 +1,9 @@
 // closed_loop_missions: the six-DOF robot (quaternion attitude) under its autopilots.
 //  1. heading and depth hold for 600 s in a 0.1 m/s cross current with sensor noise and bias,
-//     propellers saturated at 10 N (ideal actuators: this build has no lag model yet);
-//  2. a 20 m square waypoint mission at 1-2 m depth by integral LOS in the same current, with a
-//     PNG of the path (closed_loop_square.png in the working directory or --png FILE).
+//     through lagged, saturated actuators (first-order thrust lag, T = 0.1 s, |F| <= 10 N);
+//  2. a 20 m square waypoint mission at 1-2 m depth by integral LOS in the same current, through
+//     the same actuators, with a PNG of the path (closed_loop_square.png in the working
+//     directory or --png FILE).
 // Prints the hold's error statistics and the mission's waypoint times.
 #include <cmath>
 #include <iostream>
@@ -34,6 +35,9 @@ int main(int argc, char** argv) {
     hold.depth = 1.5;
     hold.current = {0.0, 0.1, 0.0};
     hold.seed = 2026;
+    hold.actuators = "lag";
+    hold.time_constant = 0.1;
+    hold.max_thrust = 10.0;
     const auto r = closed_loop::run(hold);
     double se_psi = 0, se_z = 0, max_psi = 0, max_z = 0, max_f = 0;
     std::size_t n = 0;
@@ -48,12 +52,13 @@ int main(int argc, char** argv) {
       max_z = std::max(max_z, std::abs(ez));
       ++n;
     }
-    std::cout << "heading and depth hold, 600 s, 0.1 m/s cross current, sensor noise:\n"
+    std::cout << "heading and depth hold, 600 s, 0.1 m/s cross current, sensor noise, lagged "
+                 "thrust (T = 0.1 s, |F| <= 10 N):\n"
               << "  heading 45 deg: RMS error " << std::sqrt(se_psi / double(n)) / deg
               << " deg, max " << max_psi / deg << " deg (t > 300 s)\n"
               << "  depth 1.5 m: RMS error " << std::sqrt(se_z / double(n)) << " m, max " << max_z
               << " m (t > 300 s)\n"
-              << "  largest propeller force " << max_f << " N (limit 10 N)\n";
+              << "  largest delivered thrust " << max_f << " N (limit 10 N)\n";
 
     closed_loop::Options sq;
     sq.model = "six-dof-quat";
@@ -61,11 +66,14 @@ int main(int argc, char** argv) {
     sq.speed = 0.3;
     sq.current = {0.0, 0.1, 0.0};
     sq.seed = 2026;
+    sq.actuators = "lag";
+    sq.time_constant = 0.1;
+    sq.max_thrust = 10.0;
     sq.guidance.law = lumbricus::control::GuidanceLaw::ilos;
     sq.guidance.lookahead = 5.0;
     sq.waypoints = {{20, 0, 1}, {20, 20, 2}, {0, 20, 2}, {0, 0, 1}};
     const auto m = closed_loop::run(sq);
-    std::cout << "square mission (20 m, ILOS, same current and noise):\n";
+    std::cout << "square mission (20 m, ILOS, same current, noise and actuators):\n";
     for (std::size_t i = 0; i < sq.waypoints.size(); ++i)
       std::cout << "  waypoint " << i + 1 << ": reached at " << m.reached[i]
                 << " s, max cross-track error " << m.max_cross_track[i] << " m\n";

@@ -2,8 +2,8 @@
 //
 //   mission --waypoints "X,Y,Z;X,Y,Z;..." [--speed U] [--acceptance R] [--lookahead L]
 //           [--guidance los|ilos] [--model six-dof-quat|six-dof|planar] [--current CX,CY,CZ]
-//           [--actuators ideal|lag|propeller] [--noise SEED] [--duration S] [--csv FILE]
-//           [--png FILE]
+//           [--vehicle FILE] [--actuators ideal|lag|propeller] [--time-constant T]
+//           [--max-thrust F] [--noise SEED] [--duration S] [--csv FILE] [--png FILE]
 //
 // Prints for each waypoint the time it was reached and the largest cross-track error on the
 // leg to it. Exit codes: 0 every waypoint reached, 1 the duration ran out first (or the run
@@ -14,15 +14,16 @@
 #include "support/closed_loop_cli.hpp"
 
 namespace {
-constexpr const char* usage =
+const std::string usage = std::string(
     R"(usage: mission --waypoints "X,Y,Z;X,Y,Z;..." [--speed U] [--acceptance R] [--lookahead L]
                [--guidance los|ilos] [--model six-dof-quat|six-dof|planar] [--current CX,CY,CZ]
-               [--actuators ideal|lag|propeller] [--noise SEED] [--duration S] [--csv FILE]
-               [--png FILE]
+               [--vehicle FILE] [--actuators ideal|lag|propeller] [--time-constant T]
+               [--max-thrust F] [--noise SEED] [--duration S] [--csv FILE] [--png FILE]
 
 Swims the waypoints in order from the origin at rest (NED, metres; Z is the depth set-point of
 the leg to the waypoint): line-of-sight guidance -> heading, depth, pitch and speed autopilots
--> thrust allocation -> propellers of the paper's robot, sampled at 10 Hz, rk4 at 0.01 s.
+(gains placed on the model of the vehicle) -> thrust allocation -> actuators of the paper's
+robot (or of a vehicle file), sampled at 10 Hz (zero-order hold), rk4 at 0.01 s.
 After the last waypoint the robot stops (speed set-point 0) and holds its heading and depth.
   --waypoints   "X,Y,Z;X,Y,Z;..." (at least one) [m]
   --speed       surge speed [m/s] (default 0.3, > 0, at most 1)
@@ -31,16 +32,15 @@ After the last waypoint the robot stops (speed set-point 0) and holds its headin
   --guidance    los | ilos (default ilos: integral LOS, compensates the drift of a current)
   --model       six-dof-quat (default) | six-dof | planar (planar: the Z are ignored)
   --current     water velocity in the global frame [m/s] (default 0,0,0)
-  --actuators   ideal (default). lag and propeller need the actuator models, which this build
-                does not have: refused.
-  --noise       sensor noise and bias seed (SensorSpec::typical()); default: exact sensors
+)" + closed_loop::actuator_flags_help(16) +
+    R"(  --noise       sensor noise and bias seed (SensorSpec::typical()); default: exact sensors
   --duration    simulated time [s] (default 600)
   --csv         write t,x,y,z,phi,theta,psi,u,v,w,p,q,r,F_L,F_R,F_F,F_B,psi_ref,z_ref,u_ref,wp
-                (wp: index of the active waypoint, from 0) to FILE
+                (F_*: delivered thrust [N]; wp: index of the active waypoint, from 0) to FILE
   --png         plot the horizontal path (north up, east right) and the waypoints to FILE
 Exit codes: 0 every waypoint reached, 1 the duration ran out first (reason on stderr) or the
 run failed, 2 bad arguments.
-)";
+)");
 
 std::vector<lumbricus::control::Waypoint> parse_waypoints(const std::string& text) {
   std::vector<lumbricus::control::Waypoint> out;
@@ -79,11 +79,11 @@ int main(int argc, char** argv) {
   o.guidance.lookahead = 5.0;
   std::string png;
   try {
-    cli::Args args(
-        argc, argv,
-        {"--waypoints", "--speed", "--acceptance", "--lookahead", "--guidance", "--model",
-         "--current", "--actuators", "--noise", "--duration", "--csv", "--png"},
-        {"--help"});
+    cli::Args args(argc, argv,
+                   {"--waypoints", "--speed", "--acceptance", "--lookahead", "--guidance",
+                    "--model", "--current", "--vehicle", "--actuators", "--time-constant",
+                    "--max-thrust", "--noise", "--duration", "--csv", "--png"},
+                   {"--help"});
     if (args.help()) {
       std::cout << usage;
       return 0;
@@ -118,7 +118,8 @@ int main(int argc, char** argv) {
   const auto run = closed_loop::run_or_report("mission", o, code);
   if (!run) return code;
   const closed_loop::Result& r = *run;
-  std::cout << "model: " << o.model << ", guidance "
+  closed_loop::warn_roll("mission", o, r);
+  std::cout << "model: " << o.model << ", actuators " << o.actuators << ", guidance "
             << (o.guidance.law == lumbricus::control::GuidanceLaw::los ? "los" : "ilos")
             << ", speed " << *o.speed << " m/s" << (o.seed ? ", sensor noise" : "") << '\n';
   std::size_t first_missed = o.waypoints.size();

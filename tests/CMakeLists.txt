@@ -223,8 +223,41 @@ if(TARGET autopilot AND TARGET mission)
                      --duration 60 OUT "speed: set-point 0\\.3 m/s.*settling time \\(2 %\\) [0-9.]+ s")
   lumbricus_cli_test("autopilot heading on vertical" 2 CMD ${ap} --model vertical --heading 30 OUT "--heading")
   lumbricus_cli_test("autopilot nothing commanded" 2 CMD ${ap} --model planar OUT "--heading")
-  lumbricus_cli_test("autopilot lag actuators refused" 2 CMD ${ap} --heading 10 --actuators lag
-                     OUT "--actuators: 'lag' needs the actuator models")
+  # Actuator dynamics: lagged thrust and propellers settle heading and depth steps (settled to
+  # 2 %, final errors below 1 deg and 0.1 m); closed_loop_checks.sh: the CSV's delivered thrust
+  # keeps within --max-thrust, and --vehicle data/vehicles/fang2021.json changes nothing. The
+  # propellers' steps run on the reduced models: their reaction torques roll the six-DOF robot.
+  lumbricus_cli_test("autopilot lag actuators settle" 0 CMD ${ap} --model six-dof --heading 30
+                     --depth 1 --actuators lag --time-constant 0.3 --max-thrust 8 --duration 120
+                     --csv ${tmp}/ap_lag.csv
+                     OUT "actuators lag.*heading: set-point 30 deg, rise time [0-9.]+ s, overshoot [-+.0-9e]+ %, settling time \\(2 %\\) [0-9.]+ s, final error -?(0\\.[0-9]+|[0-9.]+e-[0-9]+) deg.*depth: set-point 1 m, rise time [0-9.]+ s, overshoot [-+.0-9e]+ %, settling time \\(2 %\\) [0-9.]+ s, final error -?(0\\.0[0-9]*|[0-9.]+e-[0-9]+) m"
+                     CSV ${tmp}/ap_lag.csv HEADER "${cl_header}")
+  lumbricus_cli_test("autopilot propeller heading settles" 0 CMD ${ap} --model planar --heading -45
+                     --speed 0.2 --actuators propeller --duration 150
+                     OUT "actuators propeller.*speed: set-point 0\\.2 m/s, rise time [0-9.]+ s, overshoot [-+.0-9e]+ %, settling time \\(2 %\\) [0-9.]+ s, final error [-+.0-9e]+ m/s.*heading: set-point -45 deg, rise time [0-9.]+ s, overshoot [-+.0-9e]+ %, settling time \\(2 %\\) [0-9.]+ s, final error -?(0\\.[0-9]+|[0-9.]+e-[0-9]+) deg")
+  lumbricus_cli_test("autopilot propeller depth settles" 0 CMD ${ap} --model vertical --depth 2
+                     --speed 0.2 --actuators propeller --time-constant 0.2 --duration 150
+                     OUT "actuators propeller.*depth: set-point 2 m, rise time [0-9.]+ s, overshoot [-+.0-9e]+ %, settling time \\(2 %\\) [0-9.]+ s, final error -?(0\\.0[0-9]*|[0-9.]+e-[0-9]+) m")
+  # Nothing controls roll, and the propellers' reaction torques roll the six-DOF robot: said.
+  lumbricus_cli_test("autopilot propeller roll warning" 0 CMD ${ap} --model six-dof --heading 20
+                     --actuators propeller --duration 60 OUT "warning: the robot rolled to [0-9.]+ deg")
+  lumbricus_cli_test("mission propeller actuators" 0 CMD ${ms} --waypoints "8,4,1" --model planar
+                     --actuators propeller
+                     --time-constant 0.2 --duration 200 OUT "actuators propeller.*all 1 waypoints reached")
+  foreach(check IN ITEMS same-vehicle lag-limit propeller-limit)
+    add_test(NAME "cli: autopilot and mission ${check}"
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/closed_loop_checks.sh
+                     $<TARGET_FILE_DIR:autopilot> ${PROJECT_SOURCE_DIR} ${check})
+  endforeach()
+  lumbricus_cli_test("autopilot remus100 refused" 2 CMD ${ap} --heading 10
+                     --vehicle ${PROJECT_SOURCE_DIR}/data/vehicles/remus100.json
+                     OUT "--vehicle: .*cannot produce the pitch channel")
+  lumbricus_cli_test("autopilot vehicle with lag refused" 2 CMD ${ap} --heading 10 --actuators lag
+                     --vehicle ${PROJECT_SOURCE_DIR}/data/vehicles/fang2021.json
+                     OUT "--actuators: lag and propeller model the paper's robot: not with --vehicle")
+  lumbricus_cli_test("mission remus100 refused" 2 CMD ${ms} --waypoints "5,5,0" --model planar
+                     --vehicle ${PROJECT_SOURCE_DIR}/data/vehicles/remus100.json
+                     OUT "--vehicle: the autopilots allocate to four thrusters.* has 3")
   lumbricus_cli_test("autopilot bad noise seed" 2 CMD ${ap} --heading 10 --noise -3 OUT "--noise")
   lumbricus_cli_test("autopilot bad rate" 2 CMD ${ap} --heading 10 --rate 0 OUT "--rate")
   lumbricus_cli_test("autopilot unknown flag" 2 CMD ${ap} --heading 10 --gain 3 OUT "--gain")

@@ -1,112 +1,62 @@
-// The closed-loop run shared by the autopilot and mission tools (see closed_loop.hpp).
+// The closed-loop run shared by the autopilot and mission tools (see closed_loop.hpp): the
+// vehicle, its checks, the ideal-actuator runs, the CSV, the step metrics and the path PNG.
 #include "closed_loop.hpp"
 
+#include <Eigen/LU>
 #include <cmath>
 #include <fstream>
 #include <limits>
-#include <numbers>
-#include <type_traits>
 
-#include <lumbricus/analysis/steady_state.hpp>
-#include <lumbricus/integration.hpp>
-#include <lumbricus/models.hpp>
-#include <lumbricus/presets/fang2021.hpp>
-
+#include "closed_loop_run.hpp"
 #include "png_plot.hpp"
+#include "swim.hpp"
 
 namespace closed_loop {
 namespace {
 using namespace lumbricus;
-namespace ctl = lumbricus::control;
 
-template <class Loop>
-Result simulate_loop(const auto& model, Loop& loop, const Options& o, Result res) {
-  using Model = std::decay_t<decltype(model)>;
-  constexpr bool guided = !std::is_same_v<std::decay_t<decltype(loop.guidance())>, ctl::NoGuidance>;
-  const std::size_t n_wp = o.waypoints.size();
-  res.reached.assign(n_wp, std::numeric_limits<double>::quiet_NaN());
-  res.max_cross_track.assign(n_wp, 0.0);
-  res.rows.reserve(std::size_t(o.duration * o.rate) + 2);
-  auto observe = [&](const typename Model::state_type& x, double t, const Vector4<double>& f) {
-    Row row;
-    row.t = t;
-    row.eta = Model::pose(x);
-    row.nu = Model::velocity(x);
-    row.force = f;
-    row.psi_ref = loop.setpoint().heading;
-    row.z_ref = loop.setpoint().depth;
-    row.u_ref = loop.setpoint().speed;
-    if constexpr (guided) {
-      const auto& g = loop.guidance();
-      row.wp = g.active();
-      row.cross_track = g.cross_track();
-      // Waypoints before the active one (and the last one once finished) are reached.
-      const std::size_t done = g.finished() ? n_wp : g.active();
-      for (std::size_t i = 0; i < done; ++i)
-        if (std::isnan(res.reached[i])) res.reached[i] = t;
-      if (!g.finished())
-        res.max_cross_track[g.active()] =
-            std::max(res.max_cross_track[g.active()], std::abs(g.cross_track()));
-      res.finished = g.finished();
-      if (res.finished) loop.setpoint().speed = 0.0;  // stop at the last waypoint
-    }
-    res.rows.push_back(row);
+// The thrusters B (6 x n) must produce every channel the model runs, each independently of
+// the ones before it (X, N, Z, M rows of B linearly independent); invalid_parameter("vehicle")
+// naming the first that is not.
+void check_channels(const Eigen::Matrix<double, 6, Eigen::Dynamic>& B,
+                    const control::AutopilotChannels& c, const std::string& vehicle) {
+  struct Need {
+    bool on;
+    int row;
+    const char* channel;
+    const char* load;
   };
-  SampledOptions so;
-  so.step = o.step;
-  simulate_sampled(model, loop, steppers::rk4<Model>{}, Model::make_state(), 0.0, o.duration,
-                   1.0 / o.rate, observe, so);
-  return res;
+  const Need needs[4] = {{c.speed, 0, "speed", "surge force X"},
+                         {c.heading, 5, "heading", "yaw moment N"},
+                         {c.depth, 2, "depth", "heave force Z"},
+                         {c.pitch, 4, "pitch", "pitch moment M"}};
+  Eigen::MatrixXd rows(0, B.cols());
+  std::string before;
+  for (const Need& n : needs) {
+    if (!n.on) continue;
+    Eigen::MatrixXd next(rows.rows() + 1, B.cols());
+    next << rows, B.row(n.row);
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(next);
+    lu.setThreshold(1e-9);
+    if (lu.rank() < next.rows())
+      throw invalid_parameter(
+          "vehicle", "the thrusters of '" + vehicle + "' cannot produce the " + n.channel +
+                         " channel (" + n.load + ")" +
+                         (before.empty() ? std::string(" at all")
+                                         : " independently of the " + before + " channels"));
+    before += (before.empty() ? "" : ", ") + std::string(n.channel);
+    rows = next;
+  }
 }
 
-template <class Model>
-Result run_model(const Options& o) {
-  const Model still(presets::fang2021<double>());
-  const Model m = still.with_current(
-      Current<double>{Vector3<double>(o.current[0], o.current[1], o.current[2])});
-  const bool yaw = Model::dofs::has(Dof::r), heave = Model::dofs::has(Dof::w),
-             pitch = Model::dofs::has(Dof::q);
-  if (o.heading && !yaw) throw invalid_parameter("heading", "the " + o.model + " model has no yaw");
-  if (o.depth && !heave) throw invalid_parameter("depth", "the " + o.model + " model has no heave");
-  if (!o.waypoints.empty() && !yaw)
-    throw invalid_parameter("model", "a mission needs a model with yaw (not " + o.model + ")");
-  Result res;
-  res.channels = ctl::AutopilotChannels{true, yaw, heave, pitch};
-  ctl::Setpoint sp;
-  sp.speed = o.speed.value_or(0.0);
-  sp.heading = o.heading.value_or(0.0);
-  sp.depth = o.depth.value_or(0.0);
-  // The plants at the cruise speed: the trim of the surge thrust that balances its drag there,
-  // in still water (the autopilots act on the velocity relative to the water).
-  const double X = m.vehicle().damping().X_uu * sp.speed * std::abs(sp.speed);
-  const auto tr = analysis::trim(still, Vector4<double>(X / 2, X / 2, 0, 0));
-  if (!tr.converged())
-    throw invalid_parameter("speed", "no steady state at this speed: " + tr.message);
-  ctl::AutopilotConfig cfg;
-  cfg.channels = res.channels;
-  cfg.max_thrust = o.max_thrust;
-  if (!o.waypoints.empty()) {
-    // Under guidance the heading set-point is already smooth except at a waypoint switch:
-    // a faster heading reference adds less lag inside the LOS loop.
-    cfg.heading_reference.omega = 1.0;
-    cfg.heading_reference.max_velocity = 15.0 * std::numbers::pi / 180.0;
-    cfg.heading_reference.max_acceleration = 10.0 * std::numbers::pi / 180.0;
-  }
-  const ctl::ThrustAllocator<double, 4> alloc(m.vehicle().thrusters(),
-                                              Vector4<double>::Constant(-o.max_thrust),
-                                              Vector4<double>::Constant(o.max_thrust));
-  const ctl::Autopilot ap(cfg, ctl::autopilot_plants(still, tr.jacobian), m.vehicle().damping(),
-                          alloc);
-  const ctl::Sensors sensors =
-      o.seed ? ctl::Sensors(ctl::SensorSpec::typical(), *o.seed) : ctl::Sensors{};
-  const double T = 1.0 / o.rate;
-  if (o.waypoints.empty()) {
-    ctl::AutopilotLoop<Model> loop(ap, alloc, sensors, T, sp);
-    return simulate_loop(m, loop, o, std::move(res));
-  }
-  ctl::AutopilotLoop<Model, ctl::LineOfSight> loop(ap, alloc, sensors, T, sp,
-                                                   ctl::LineOfSight(o.waypoints, o.guidance));
-  return simulate_loop(m, loop, o, std::move(res));
+template <class Base>
+Result run_ideal(const Options& o) {
+  const Vehicle<double, 4> v = run_detail::vehicle_of(o, run_detail::channels_of<Base>());
+  const double F = o.max_thrust > 0 ? o.max_thrust : 10.0;
+  const run_detail::ThrustLimits limits{Vector4<double>::Constant(-F),
+                                        Vector4<double>::Constant(F)};
+  const auto identity = [](const Vector4<double>& f) { return f; };
+  return run_detail::run_model<Base>(o, v, Base(v, run_detail::current_of(o)), limits, identity);
 }
 
 void write_csv(const Options& o, const Result& r) {
@@ -129,22 +79,47 @@ void write_csv(const Options& o, const Result& r) {
 }
 }  // namespace
 
+void check_vehicle_file(const std::string& path) {
+  (void)swim::load_vehicle(path);
+}
+
+lumbricus::Vehicle<double, 4> run_detail::vehicle_of(const Options& o,
+                                                     const control::AutopilotChannels& channels) {
+  const swim::RunVehicle v = swim::load_vehicle(o.vehicle);
+  check_channels(v.thrusters, channels, o.vehicle.empty() ? "fang2021" : o.vehicle);
+  if (v.thrusters.cols() != 4)
+    throw invalid_parameter("vehicle", "the autopilots allocate to four thrusters; '" + o.vehicle +
+                                           "' has " + std::to_string(v.thrusters.cols()));
+  return Vehicle<double, 4>(v.body.rigid_body(), v.body.added_mass(), v.body.damping(),
+                            v.body.restoring(),
+                            ThrusterArray<double, 4>(Eigen::Matrix<double, 6, 4>(v.thrusters)));
+}
+
 Result run(const Options& o) {
   using namespace lumbricus;
   detail::require_positive(o.duration, "duration");
   detail::require_positive(o.rate, "rate");
   detail::require_positive(o.step, "step");
+  detail::require_non_negative(o.max_thrust, "max_thrust");  // 0: the default
   Result r;
-  if (o.model == "six-dof")
-    r = run_model<SixDof<double>>(o);
-  else if (o.model == "six-dof-quat")
-    r = run_model<SixDof<double, QuaternionAttitude>>(o);
-  else if (o.model == "planar")
-    r = run_model<Planar<double>>(o);
-  else if (o.model == "vertical")
-    r = run_model<Vertical<double>>(o);
-  else
-    throw invalid_parameter("model", "unknown model '" + o.model + "' (" + model_names + ")");
+  if (o.actuators == "ideal") {
+    if (o.time_constant != 0)
+      throw invalid_parameter("time_constant", "does not apply to ideal actuators");
+    r = run_detail::with_model(o.model,
+                               [&]<class M>(std::type_identity<M>) { return run_ideal<M>(o); });
+  } else if (o.actuators == "lag" || o.actuators == "propeller") {
+    if (!o.vehicle.empty())
+      throw invalid_parameter("actuators",
+                              "lag and propeller model the paper's robot: not with "
+                              "a vehicle file");
+    if (o.time_constant != 0 && !(o.time_constant >= o.step))
+      throw invalid_parameter("time_constant",
+                              "must be at least the rk4 step (" + std::to_string(o.step) + " s)");
+    r = run_actuated(o);
+  } else {
+    throw invalid_parameter("actuators",
+                            "unknown actuators '" + o.actuators + "' (" + actuator_names + ")");
+  }
   if (!o.csv.empty()) write_csv(o, r);
   return r;
 }

@@ -1,7 +1,8 @@
 #pragma once
-// One closed-loop run of the fang2021 robot (sensors -> guidance -> autopilots -> allocation ->
-// propellers, sampled, rk4), shared by the autopilot and mission tools and the closed-loop
-// example; compiled once (support/closed_loop.cpp). Not part of the library.
+// One closed-loop run of the fang2021 robot or of a four-thruster vehicle file (sensors ->
+// guidance -> autopilots -> allocation -> actuators, sampled, rk4), shared by the autopilot and
+// mission tools and the closed-loop example; compiled once (support/closed_loop.cpp: ideal
+// actuators; support/closed_loop_actuated.cpp: lag and propeller). Not part of the library.
 
 #include <array>
 #include <cstddef>
@@ -21,7 +22,14 @@ struct Options {
   double step = 0.01;                 // rk4 step [s] (<= 1 / rate)
   std::array<double, 3> current{};    // global frame [m/s]
   std::optional<std::uint64_t> seed;  // sensor noise (SensorSpec::typical()) when set
-  double max_thrust = 10.0;           // per propeller [N]
+  std::string vehicle;                // vehicle file (JSON, four thrusters); empty: fang2021
+  // Actuators: ideal (thrust as allocated, |F| <= max_thrust), lag (first-order thrust lag,
+  // |F| <= max_thrust) or propeller (propellers and motors driven by rotor-speed commands from
+  // the static curve at zero inflow; n_max gives max_thrust ahead); lag and propeller are the
+  // paper robot's (presets/fang2021_actuators.hpp).
+  std::string actuators = "ideal";
+  double time_constant = 0;  // lag / motor time constant [s] (0: the preset's, 0.1 s)
+  double max_thrust = 0;     // per-propeller thrust limit [N] (0: 10 N ideal, 13.5 N otherwise)
   // Set-points; a channel whose value is unset holds its start value (0) where the model has
   // the DOF, so that the robot is stabilised in every DOF it can control.
   std::optional<double> speed, heading, depth;  // [m/s], [rad], [m]
@@ -35,7 +43,7 @@ struct Options {
 struct Row {
   double t = 0;
   lumbricus::Vector6<double> eta, nu;        // true pose and body velocity
-  lumbricus::Vector4<double> force;          // F_L F_R F_F F_B [N]
+  lumbricus::Vector4<double> force;          // delivered F_L F_R F_F F_B [N]
   double psi_ref = 0, z_ref = 0, u_ref = 0;  // set-points [rad, m, m/s]
   std::size_t wp = 0;                        // active waypoint
   double cross_track = 0;                    // [m] (mission)
@@ -45,6 +53,7 @@ struct Row {
 struct Result {
   std::vector<Row> rows;
   lumbricus::control::AutopilotChannels channels;  // the channels that ran
+  double max_roll = 0;                             // largest |phi| over the run [rad]
   bool finished = false;                           // mission: every waypoint reached
   std::vector<double> reached;                     // mission: time each waypoint was reached [s]
   std::vector<double> max_cross_track;             // mission: largest |e| on the leg to it [m]
@@ -60,10 +69,20 @@ struct StepMetrics {
 
 /// The model names.
 inline constexpr const char* model_names = "six-dof|six-dof-quat|planar|vertical";
+/// The actuator names.
+inline constexpr const char* actuator_names = "ideal|lag|propeller";
 
 /// Runs; throws lumbricus::invalid_parameter (bad option: the parameter names the flag
-/// without dashes) or lumbricus::simulation_error.
+/// without dashes, "time_constant" and "max_thrust" with underscores; "vehicle" when the
+/// vehicle's thrusters cannot produce a channel the model runs) or lumbricus::simulation_error.
 Result run(const Options& o);
+
+/// Reads the vehicle file at path (invalid_parameter naming the file and the JSON path for a
+/// bad one), for a tool to refuse it before running.
+void check_vehicle_file(const std::string& path);
+
+/// The lag and propeller runs (support/closed_loop_actuated.cpp); o.actuators is one of them.
+Result run_actuated(const Options& o);
 
 /// Step metrics of a series y(t) stepping from y0 to r (angles: pass unwrapped differences).
 StepMetrics step_metrics(const std::vector<double>& t, const std::vector<double>& y, double y0,

@@ -1,0 +1,184 @@
+#pragma once
+// closed_loop::run_model: one closed-loop run of a plant (a swimming model with ideal
+// actuators, or an ActuatedModel with lagged thrust or propellers), shared by closed_loop.cpp
+// (ideal) and closed_loop_actuated.cpp (lag, propeller). Not part of the library; include it
+// only from those two sources (each instantiation is costly).
+#include "closed_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <type_traits>
+#include <utility>
+
+#include <lumbricus/analysis/steady_state.hpp>
+#include <lumbricus/integration.hpp>
+#include <lumbricus/models.hpp>
+
+namespace closed_loop {
+namespace run_detail {
+
+using lumbricus::Vector4;
+using lumbricus::Vector6;
+
+/// What the actuators can deliver: the allocator's per-thruster limits [N].
+struct ThrustLimits {
+  Vector4<double> lower, upper;
+};
+
+/// The sampled controller of a plant: the loop's allocated thrust F [N] turned into the
+/// plant's command by `to_command` (identity for ideal and lagged thrust, rotor speeds for
+/// propellers). Never allocates.
+template <class Loop, class ToCommand>
+struct Commanded {
+  Loop& loop;
+  const ToCommand& to_command;
+  template <class State>
+  Vector4<double> operator()(double t, const State& x) {
+    return to_command(Vector4<double>(loop(t, x)));
+  }
+};
+
+template <class Plant, class Loop, class Controller>
+Result simulate_loop(const Plant& plant, Loop& loop, Controller& controller, const Options& o,
+                     Result res) {
+  namespace ctl = lumbricus::control;
+  using State = typename Plant::state_type;
+  constexpr bool guided = !std::is_same_v<std::decay_t<decltype(loop.guidance())>, ctl::NoGuidance>;
+  const std::size_t n_wp = o.waypoints.size();
+  res.reached.assign(n_wp, std::numeric_limits<double>::quiet_NaN());
+  res.max_cross_track.assign(n_wp, 0.0);
+  res.rows.reserve(std::size_t(o.duration * o.rate) + 2);
+  auto observe = [&](const State& x, double t, const typename Plant::force_type& c) {
+    Row row;
+    row.t = t;
+    row.eta = Plant::pose(x);
+    row.nu = Plant::velocity(x);
+    res.max_roll = std::max(res.max_roll, std::abs(row.eta(3)));
+    if constexpr (requires { plant.thrust(x, c, t); })
+      row.force = plant.thrust(x, c, t);  // delivered: from the actuator states
+    else
+      row.force = c;  // ideal actuators deliver the command
+    row.psi_ref = loop.setpoint().heading;
+    row.z_ref = loop.setpoint().depth;
+    row.u_ref = loop.setpoint().speed;
+    if constexpr (guided) {
+      const auto& g = loop.guidance();
+      row.wp = g.active();
+      row.cross_track = g.cross_track();
+      // Waypoints before the active one (and the last one once finished) are reached.
+      const std::size_t done = g.finished() ? n_wp : g.active();
+      for (std::size_t i = 0; i < done; ++i)
+        if (std::isnan(res.reached[i])) res.reached[i] = t;
+      if (!g.finished())
+        res.max_cross_track[g.active()] =
+            std::max(res.max_cross_track[g.active()], std::abs(g.cross_track()));
+      res.finished = g.finished();
+      if (res.finished) loop.setpoint().speed = 0.0;  // stop at the last waypoint
+    }
+    res.rows.push_back(row);
+  };
+  lumbricus::SampledOptions so;
+  so.step = o.step;
+  lumbricus::simulate_sampled(plant, controller, lumbricus::steppers::rk4<Plant>{},
+                              Plant::make_state(), 0.0, o.duration, 1.0 / o.rate, observe, so);
+  return res;
+}
+
+/// The autopilot channels a model runs (every DOF it can control).
+template <class Base>
+lumbricus::control::AutopilotChannels channels_of() {
+  using lumbricus::Dof;
+  return {true, Base::dofs::has(Dof::r), Base::dofs::has(Dof::w), Base::dofs::has(Dof::q)};
+}
+
+/// One run: the autopilots placed on `Base` (the vehicle in still water), allocating within
+/// `limits` to the vehicle's thrusters, closing the loop around `plant` (Base in the current,
+/// with or without actuator dynamics) through `to_command`.
+template <class Base, class Plant, class ToCommand>
+Result run_model(const Options& o, const lumbricus::Vehicle<double, 4>& vehicle, const Plant& plant,
+                 const ThrustLimits& limits, const ToCommand& to_command) {
+  using namespace lumbricus;
+  namespace ctl = lumbricus::control;
+  const Base still(vehicle);
+  const bool yaw = Base::dofs::has(Dof::r), heave = Base::dofs::has(Dof::w);
+  if (o.heading && !yaw) throw invalid_parameter("heading", "the " + o.model + " model has no yaw");
+  if (o.depth && !heave) throw invalid_parameter("depth", "the " + o.model + " model has no heave");
+  if (!o.waypoints.empty() && !yaw)
+    throw invalid_parameter("model", "a mission needs a model with yaw (not " + o.model + ")");
+  Result res;
+  res.channels = channels_of<Base>();
+  ctl::Setpoint sp;
+  sp.speed = o.speed.value_or(0.0);
+  sp.heading = o.heading.value_or(0.0);
+  sp.depth = o.depth.value_or(0.0);
+  // The allocation weighs the loads the autopilots command (X, Z, M, N); sway and roll are
+  // left free (a thruster that turns the vehicle may push it sideways).
+  Vector6<double> weights;
+  weights << 1, 0, 1, 0, 1, 1;
+  const ctl::ThrustAllocator<double, 4> alloc(vehicle.thrusters(), limits.lower, limits.upper,
+                                              weights);
+  // The plants at the cruise speed: the trim of the surge thrust that balances the drag there,
+  // in still water (the autopilots act on the velocity relative to the water).
+  Vector6<double> nu_d = Vector6<double>::Zero(), tau_d = Vector6<double>::Zero();
+  nu_d(0) = sp.speed;
+  tau_d(0) = vehicle.damping().force(nu_d)(0);
+  const auto tr = analysis::trim(still, Vector4<double>(alloc.pseudo_inverse() * tau_d));
+  if (!tr.converged())
+    throw invalid_parameter("speed", "no steady state at this speed: " + tr.message);
+  ctl::AutopilotConfig cfg;
+  cfg.channels = res.channels;
+  // The autopilots' symmetric limit: what every thruster delivers both ways.
+  cfg.max_thrust = std::min(limits.upper.minCoeff(), -limits.lower.maxCoeff());
+  if (!o.waypoints.empty()) {
+    // Under guidance the heading set-point is already smooth except at a waypoint switch:
+    // a faster heading reference adds less lag inside the LOS loop.
+    cfg.heading_reference.omega = 1.0;
+    cfg.heading_reference.max_velocity = 15.0 * std::numbers::pi / 180.0;
+    cfg.heading_reference.max_acceleration = 10.0 * std::numbers::pi / 180.0;
+  }
+  const ctl::Autopilot ap(cfg, ctl::autopilot_plants(still, tr.jacobian), vehicle.damping(), alloc);
+  const ctl::Sensors sensors =
+      o.seed ? ctl::Sensors(ctl::SensorSpec::typical(), *o.seed) : ctl::Sensors{};
+  const double T = 1.0 / o.rate;
+  if (o.waypoints.empty()) {
+    ctl::AutopilotLoop<Plant> loop(ap, alloc, sensors, T, sp);
+    Commanded<decltype(loop), ToCommand> controller{loop, to_command};
+    return simulate_loop(plant, loop, controller, o, std::move(res));
+  }
+  if constexpr (Base::dofs::has(Dof::r)) {  // a mission steers: no guided loop without yaw
+    ctl::AutopilotLoop<Plant, ctl::LineOfSight> loop(ap, alloc, sensors, T, sp,
+                                                     ctl::LineOfSight(o.waypoints, o.guidance));
+    Commanded<decltype(loop), ToCommand> controller{loop, to_command};
+    return simulate_loop(plant, loop, controller, o, std::move(res));
+  }
+  return res;  // not reached: refused above
+}
+
+/// The vehicle of o (the fang2021 preset, or the file o.vehicle) as a four-thruster Vehicle;
+/// invalid_parameter("vehicle") naming the first of `channels` its thrusters cannot produce
+/// (independently of the ones before it: speed, heading, depth, pitch), or its thruster count
+/// when it is not four. Defined in closed_loop.cpp.
+lumbricus::Vehicle<double, 4> vehicle_of(const Options& o,
+                                         const lumbricus::control::AutopilotChannels& channels);
+
+/// The current of the options.
+inline lumbricus::Current<double> current_of(const Options& o) {
+  return lumbricus::Current<double>{
+      lumbricus::Vector3<double>(o.current[0], o.current[1], o.current[2])};
+}
+
+/// Calls f(std::type_identity<Base>{}) for the closed loop's model name (four thrusters).
+template <class F>
+Result with_model(const std::string& model, F&& f) {
+  using namespace lumbricus;
+  if (model == "six-dof") return f(std::type_identity<SixDof<double>>{});
+  if (model == "six-dof-quat") return f(std::type_identity<SixDof<double, QuaternionAttitude>>{});
+  if (model == "planar") return f(std::type_identity<Planar<double>>{});
+  if (model == "vertical") return f(std::type_identity<Vertical<double>>{});
+  throw invalid_parameter("model", "unknown model '" + model + "' (" + model_names + ")");
+}
+
+}  // namespace run_detail
+}  // namespace closed_loop
