@@ -225,7 +225,8 @@ if(TARGET autopilot AND TARGET mission)
   lumbricus_cli_test("autopilot nothing commanded" 2 CMD ${ap} --model planar OUT "--heading")
   # Actuator dynamics: lagged thrust and propellers settle heading and depth steps (settled to
   # 2 %, final errors below 1 deg and 0.1 m); closed_loop_checks.sh: the CSV's delivered thrust
-  # keeps within --max-thrust, and --vehicle data/vehicles/fang2021.json changes nothing. The
+  # keeps within --max-thrust, --vehicle data/vehicles/fang2021.json changes nothing, and a
+  # vehicle file with other thrusters is allocated to them. The
   # propellers' steps run on the reduced models: their reaction torques roll the six-DOF robot.
   lumbricus_cli_test("autopilot lag actuators settle" 0 CMD ${ap} --model six-dof --heading 30
                      --depth 1 --actuators lag --time-constant 0.3 --max-thrust 8 --duration 120
@@ -244,7 +245,7 @@ if(TARGET autopilot AND TARGET mission)
   lumbricus_cli_test("mission propeller actuators" 0 CMD ${ms} --waypoints "8,4,1" --model planar
                      --actuators propeller
                      --time-constant 0.2 --duration 200 OUT "actuators propeller.*all 1 waypoints reached")
-  foreach(check IN ITEMS same-vehicle lag-limit propeller-limit)
+  foreach(check IN ITEMS same-vehicle wide-vehicle lag-limit propeller-limit)
     add_test(NAME "cli: autopilot and mission ${check}"
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/closed_loop_checks.sh
                      $<TARGET_FILE_DIR:autopilot> ${PROJECT_SOURCE_DIR} ${check})

@@ -4,6 +4,10 @@
 # Cases:
 #   same-vehicle    --vehicle data/vehicles/fang2021.json gives stdout and CSV byte for byte
 #                   equal to the default (the paper's robot), for autopilot and mission
+#   wide-vehicle    a vehicle file with the left/right propellers twice as far apart: the
+#                   allocation uses its thrusters, so the same yaw moment takes half the
+#                   left/right difference, and the closed loop (placed on the same model) swims
+#                   the same path: poses equal to 1e-7, (F_L - F_R) halved
 #   lag-limit       lagged thrust: the delivered thrust of the CSV stays within --max-thrust and
 #                   reaches it (the speed and heading steps saturate the actuators)
 #   propeller-limit propellers: with --max-thrust F the delivered thrust stays within what n_max
@@ -50,6 +54,19 @@ case "$case" in
     cmp c.csv d.csv || fail "mission: CSV differs with --vehicle fang2021.json"
     [ "$(grep -c '' a.csv)" -gt 100 ] || fail "autopilot CSV too short"
     echo "identical: $(grep -c '' a.csv) and $(grep -c '' c.csv) CSV lines"
+    ;;
+  wide-vehicle)
+    sed 's/0\.0725/0.145/g' "$root/data/vehicles/fang2021.json" >wide.json
+    grep -q '"position": \[0.0, 0.145, 0.0\]' wide.json || fail "wide.json: no propeller moved"
+    run "$bin/autopilot" --heading 30 --depth 1 --speed 0.3 --duration 60 --noise 3 --csv a.csv >/dev/null
+    run "$bin/autopilot" --heading 30 --depth 1 --speed 0.3 --duration 60 --noise 3 --csv b.csv \
+      --vehicle wide.json >/dev/null
+    paste -d, a.csv b.csv | awk -F, 'NR == 1 { n = NF / 2; next }
+      { for (i = 2; i <= 13; ++i) { d = $i - $(i + n); if (d < 0) d = -d; if (d > pose) pose = d }
+        d = ($14 - $15) - 2 * ($(14 + n) - $(15 + n)); if (d < 0) d = -d; if (d > diff) diff = d
+        s = $14 - $15; if (s < 0) s = -s; if (s > big) big = s }
+      END { printf "largest pose difference %g, largest F_L - F_R %g, off by %g\n", pose, big, diff
+        exit !(pose < 1e-7 && diff < 1e-7 && big > 0.01) }' || fail "the wide vehicle's run"
     ;;
   lag-limit)
     run "$bin/autopilot" --model planar --heading 90 --speed 0.3 --actuators lag \
