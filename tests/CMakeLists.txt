@@ -245,7 +245,7 @@ if(TARGET autopilot AND TARGET mission)
   lumbricus_cli_test("mission propeller actuators" 0 CMD ${ms} --waypoints "8,4,1" --model planar
                      --actuators propeller
                      --time-constant 0.2 --duration 200 OUT "actuators propeller.*all 1 waypoints reached")
-  foreach(check IN ITEMS same-vehicle wide-vehicle lag-limit propeller-limit)
+  foreach(check IN ITEMS same-vehicle wide-vehicle no-heave lag-limit propeller-limit)
     add_test(NAME "cli: autopilot and mission ${check}"
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/closed_loop_checks.sh
                      $<TARGET_FILE_DIR:autopilot> ${PROJECT_SOURCE_DIR} ${check})

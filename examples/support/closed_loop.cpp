@@ -39,11 +39,12 @@ void check_channels(const Eigen::Matrix<double, 6, Eigen::Dynamic>& B,
     Eigen::FullPivLU<Eigen::MatrixXd> lu(next);
     lu.setThreshold(1e-9);
     if (lu.rank() < next.rows())
-      throw invalid_parameter(
-          "vehicle", "the thrusters of '" + vehicle + "' cannot produce the " + n.channel +
-                         " channel (" + n.load + ")" +
-                         (before.empty() ? std::string(" at all")
-                                         : " independently of the " + before + " channels"));
+      throw invalid_parameter("vehicle",
+                              "the thrusters of '" + vehicle + "' cannot produce the " + n.channel +
+                                  " channel (" + n.load + ")" +
+                                  (before.empty() || B.row(n.row).isZero(0.0)
+                                       ? std::string(" at all")
+                                       : " independently of the " + before + " channels"));
     before += (before.empty() ? "" : ", ") + std::string(n.channel);
     rows = next;
   }

@@ -8,6 +8,9 @@
 #                   allocation uses its thrusters, so the same yaw moment takes half the
 #                   left/right difference, and the closed loop (placed on the same model) swims
 #                   the same path: poses equal to 1e-7, (F_L - F_R) halved
+#   no-heave        a vehicle file whose vertical propellers push ahead: autopilot exits 2
+#                   naming --vehicle and the depth channel (six-DOF), and runs the planar
+#                   model, whose channels (speed, heading) the thrusters still produce
 #   lag-limit       lagged thrust: the delivered thrust of the CSV stays within --max-thrust and
 #                   reaches it (the speed and heading steps saturate the actuators)
 #   propeller-limit propellers: with --max-thrust F the delivered thrust stays within what n_max
@@ -67,6 +70,18 @@ case "$case" in
         s = $14 - $15; if (s < 0) s = -s; if (s > big) big = s }
       END { printf "largest pose difference %g, largest F_L - F_R %g, off by %g\n", pose, big, diff
         exit !(pose < 1e-7 && diff < 1e-7 && big > 0.01) }' || fail "the wide vehicle's run"
+    ;;
+  no-heave)
+    sed 's/"direction": \[0.0, 0.0, 1.0\]/"direction": [1.0, 0.0, 0.0]/' \
+      "$root/data/vehicles/fang2021.json" >ahead.json
+    grep -q '"direction": \[0.0, 0.0, 1.0\]' ahead.json && fail "ahead.json: a vertical thruster left"
+    "$bin/autopilot" --heading 10 --vehicle ahead.json >out.txt 2>err.txt
+    rc=$?
+    cat err.txt
+    [ "$rc" -eq 2 ] || fail "exit code $rc, expected 2"
+    grep -q "^autopilot: --vehicle: .*cannot produce the depth channel (heave force Z) at all" err.txt ||
+      fail "the refusal does not name --vehicle and the depth channel"
+    run "$bin/autopilot" --model planar --heading 10 --vehicle ahead.json --duration 60
     ;;
   lag-limit)
     run "$bin/autopilot" --model planar --heading 90 --speed 0.3 --actuators lag \
