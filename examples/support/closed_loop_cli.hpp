@@ -39,8 +39,12 @@ inline void parse_actuators(const cli::Args& args, Options& o) {
                             "must be at least the closed loop's rk4 step, 0.01 s (got '" +
                                 args.get("--time-constant") + "')"};
   }
-  if (args.has("--max-thrust"))
+  if (args.has("--max-thrust")) {
     o.max_thrust = cli::parse_positive("--max-thrust", args.get("--max-thrust"));
+    if (o.max_thrust > 1e6)  // beyond, the propellers' n_max^2 can overflow
+      throw cli::UsageError{"--max-thrust",
+                            "must be at most 1e6 N (got '" + args.get("--max-thrust") + "')"};
+  }
   if (args.has("--vehicle")) {
     o.vehicle = args.get("--vehicle");
     try {
@@ -76,9 +80,9 @@ inline std::string actuator_flags_help(std::size_t column) {
        {"lag of the thrust level or of the motor [s], at least 0.01 (the rk4 step;",
         "default 0.1); not with --actuators ideal"}},
       {"--max-thrust",
-       {"per-propeller thrust limit [N], > 0 (ideal, lag: |F| limit, default 10 and",
-        "13.5; propeller: n_max giving this thrust ahead at zero inflow, default 13.5,",
-        "less astern); the allocation keeps within it"}}};
+       {"per-propeller thrust limit [N], in (0, 1e6] (ideal, lag: |F| limit, default",
+        "10 and 13.5; propeller: n_max giving this thrust ahead at zero inflow, default",
+        "13.5, less astern); the allocation keeps within it"}}};
   std::string out;
   for (const Entry& e : entries) {
     const std::size_t used = 2 + std::string_view(e.flag).size();
