@@ -4,8 +4,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include <type_traits>
+
 #include <lumbricus/integration/stepper_registry.hpp>
 #include <lumbricus/integration/system.hpp>
+#include <lumbricus/presets/fang2021_actuators.hpp>
 
 #include "common.hpp"
 
@@ -13,28 +16,127 @@ namespace lumbricus::python {
 
 namespace impl {
 
-// The odeint input of a ThrustSpec: f(t, x) [N]. (Not in an anonymous namespace: it is part of
-// the type of an exported template's lambda.)
-template <class M>
+// The odeint input of a ThrustSpec: f(t, x) [N], clamped to |F_i| <= max_thrust when it is set
+// (the maneuver tool's --max-thrust with ideal actuators). (Not in an anonymous namespace: it
+// is part of the type of an exported template's lambda.)
+template <class State>
 struct SpecInput {
   const ThrustSpec* spec;
-  Eigen::Vector4d operator()(double t, const typename M::state_type& x) const {
+  double max_thrust = 0.0;  ///< [N], 0: no clamp
+  Eigen::Vector4d operator()(double t, const State& x) const {
+    Eigen::Vector4d f;
     switch (spec->kind) {
-      case ThrustSpec::Kind::constant: return spec->constant;
-      case ThrustSpec::Kind::table: return spec->at_time(t);
-      case ThrustSpec::Kind::callable: break;
+      case ThrustSpec::Kind::constant: f = spec->constant; break;
+      case ThrustSpec::Kind::table: f = spec->at_time(t); break;
+      case ThrustSpec::Kind::callable:
+        f = call_thrust(spec->fn, t, x.data(), static_cast<int>(x.size()));
+        break;
     }
-    return call_thrust(spec->fn, t, x.data(), M::state_size);
+    if (max_thrust > 0)
+      for (int i = 0; i < 4; ++i) f(i) = std::clamp(f(i), -max_thrust, max_thrust);
+    return f;
   }
 };
+
+// The rotor-speed commands [rev/s] of propeller thrusters for the thrust of a SpecInput [N]
+// (the static curve at zero inflow, as maneuver --actuators propeller).
+template <class State, class Thrusters>
+struct RotorInput {
+  SpecInput<State> thrust;
+  const Thrusters* thrusters;
+  Eigen::Vector4d operator()(double t, const State& x) const {
+    return thrusters->commands_for(thrust(t, x));
+  }
+};
+
+// One run of `model` (a swimming or actuated model) under `input` with the stepper `f` calls;
+// the velocity columns over ground (model.velocity(x, t)) and, for an actuated model, the
+// delivered thrust.
+template <bool AllSteppers, class Model, class Input>
+SimOut run(const Model& model, const Input& input, const SimArgs& a,
+           const typename Model::state_type& x0) {
+  using State = typename Model::state_type;
+  constexpr bool actuated = requires(const Model& m, const State& x) {
+    m.thrust(x, typename Model::command_type{}, 0.0);
+  };
+  const auto n_expected =
+      static_cast<std::size_t>(std::ceil(a.duration / a.dt - 1e-9)) + 1;  // as simulate()
+  SimOut out;
+  out.state_names = state_names_of<Model>();
+  out.t.reserve(n_expected);
+  out.columns.reserve(n_expected * 12);
+  out.states.reserve(n_expected * static_cast<std::size_t>(Model::state_size));
+  if constexpr (actuated) out.thrust.reserve(n_expected * 4);
+  auto observer = [&out, &model](const State& x, double t) {
+    // u..r: the body velocity over ground (nu_r + nu_c), as the maneuver tool's CSV.
+    record(out, t, Model::pose(x), model.velocity(x, t), x);
+    if constexpr (actuated) {
+      // The delivered thrust of the lag and propeller actuators is a function of their state
+      // (and the inflow) alone, not of the command.
+      const Eigen::Vector4d F = model.thrust(x, Model::command_type::Zero(), t);
+      for (int i = 0; i < 4; ++i) out.thrust.push_back(F(i));
+    }
+  };
+  auto system = make_system(model, input);
+  auto go = [&](auto& stepper) {
+    const auto r = lumbricus::simulate(system, stepper, x0, a.t0, a.t0 + a.duration, a.dt, observer,
+                                       a.options);
+    out.steps = r.steps;
+    out.rejected = r.rejected;
+    out.final_time = r.time;
+  };
+  if constexpr (AllSteppers)
+    with_stepper<Model>(a.stepper, a.atol, a.rtol, go);
+  else
+    with_rk4_or_dopri5<Model>(a.stepper, a.atol, a.rtol, "with actuators lag or propeller:", go);
+  return out;
+}
+
+// The actuated run of swimming model M (a.actuators "lag" or "propeller").
+template <class M>
+SimOut run_actuated(const M& swimming, const SimArgs& a) {
+  using D = presets::Fang2021ActuatorData;
+  const double T = a.time_constant > 0 ? a.time_constant : D::time_constant;
+  auto actuated_state = [&](const auto& model) {
+    using A = std::decay_t<decltype(model)>;
+    typename A::state_type x = A::state_type::Zero();
+    if (a.x0.size() == A::state_size) {
+      x = a.x0;
+    } else if (a.x0.size() == M::state_size) {
+      x.template head<M::state_size>() = a.x0;  // actuators at rest
+    } else {
+      throw invalid_parameter("x0", "must have " + std::to_string(M::state_size) + " (" +
+                                        std::string(model_name<M>()) + ") or " +
+                                        std::to_string(A::state_size) +
+                                        " (with the actuator states) components (got " +
+                                        std::to_string(a.x0.size()) + ")");
+    }
+    return x;
+  };
+  if (a.actuators == "lag") {
+    const double F = a.max_thrust > 0 ? a.max_thrust : presets::fang2021_max_thrust<double>();
+    using A = ActuatedModel<M, LaggedThrusters<double, 4>>;
+    const A model(swimming, presets::fang2021_lagged_thrusters<double>(T, F));
+    return run<false>(model, SpecInput<typename A::state_type>{&a.thrust}, a,
+                      actuated_state(model));
+  }
+  auto thrusters = presets::fang2021_propeller_thrusters<double>(T);
+  if (a.max_thrust > 0)  // n_max from the static curve: T(n_max, 0) = max thrust ahead
+    for (std::size_t i = 0; i < 4; ++i)
+      thrusters.motor[i].lag.limit = thrusters.propeller[i].rate_for_thrust(a.max_thrust);
+  using A = ActuatedModel<M, PropellerThrusters<double, 4>>;
+  const A model(swimming, thrusters);
+  return run<false>(model,
+                    RotorInput<typename A::state_type, PropellerThrusters<double, 4>>{
+                        {&a.thrust}, &model.thrusters()},
+                    a, actuated_state(model));
+}
 
 }  // namespace impl
 
 template <class M>
 SimOut ModelImpl<M>::simulate(const SimArgs& a) const {
-  using State = typename M::state_type;
-  const State x0 = to_state(a.x0, "x0");
-  for (int i = 0; i < x0.size(); ++i) detail::require_finite(x0(i), "x0");
+  for (int i = 0; i < a.x0.size(); ++i) detail::require_finite(a.x0(i), "x0");
   detail::require_finite(a.t0, "t0");
   detail::require_positive(a.duration, "duration");
   detail::require_positive(a.dt, "dt");
@@ -48,30 +150,21 @@ SimOut ModelImpl<M>::simulate(const SimArgs& a) const {
   if (!known_stepper(a.stepper))
     throw invalid_parameter("stepper", "must be one of " + std::string(stepper_names_joined) +
                                            " (got '" + a.stepper + "')");
-  const double t1 = a.t0 + a.duration;
-  const auto n_expected =
-      static_cast<std::size_t>(std::ceil(a.duration / a.dt - 1e-9)) + 1;  // as simulate()
-  SimOut out;
-  out.t.reserve(n_expected);
-  out.columns.reserve(n_expected * 12);
-  out.states.reserve(n_expected * static_cast<std::size_t>(M::state_size));
-  auto observer = [&out, this](const State& x, double t) {
-    out.t.push_back(t);
-    // u..r: the body velocity over ground (nu_r + nu_c), as the maneuver tool's CSV.
-    const Vector6<double> eta = M::pose(x), nu = model_.velocity(x, t);
-    // + 0.0: no negative zeros, as the maneuver tool's CSV.
-    for (int i = 0; i < 6; ++i) out.columns.push_back(eta(i) + 0.0);
-    for (int i = 0; i < 6; ++i) out.columns.push_back(nu(i) + 0.0);
-    for (int i = 0; i < M::state_size; ++i) out.states.push_back(x(i));
-  };
-  auto system = make_system(model_, impl::SpecInput<M>{&a.thrust});
-  with_stepper<M>(a.stepper, a.atol, a.rtol, [&](auto& stepper) {
-    const auto r = lumbricus::simulate(system, stepper, x0, a.t0, t1, a.dt, observer, a.options);
-    out.steps = r.steps;
-    out.rejected = r.rejected;
-    out.final_time = r.time;
-  });
-  return out;
+  if (!(a.max_thrust >= 0) || !std::isfinite(a.max_thrust))
+    throw invalid_parameter("max_thrust", "must be positive and finite [N] (0 or None: default)");
+  if (!(a.time_constant >= 0) || !std::isfinite(a.time_constant))
+    throw invalid_parameter("time_constant",
+                            "must be positive and finite [s] (0 or None: the preset's 0.1 s)");
+  if (a.actuators == "ideal") {
+    if (a.time_constant > 0)
+      throw invalid_parameter("time_constant", "does not apply with actuators 'ideal'");
+    return impl::run<true>(model_, impl::SpecInput<state_type>{&a.thrust, a.max_thrust}, a,
+                           to_state(a.x0, "x0"));
+  }
+  if (a.actuators != "lag" && a.actuators != "propeller")
+    throw invalid_parameter("actuators",
+                            "must be one of ideal|lag|propeller (got '" + a.actuators + "')");
+  return impl::run_actuated(model_, a);
 }
 
 #define LUMBRICUS_PY_INSTANTIATE(M) template SimOut ModelImpl<M>::simulate(const SimArgs&) const;
@@ -169,13 +262,33 @@ ThrustSpec thrust_from_python(const py::object& thrust, const py::object& times,
   return s;
 }
 
+py::dict sim_dict(const SimOut& out) {
+  const auto n = static_cast<py::ssize_t>(out.t.size());
+  const auto ns = static_cast<py::ssize_t>(out.state_names.size());
+  py::dict d;
+  d["t"] = py::array_t<double>(n, out.t.data());
+  d["columns"] = py::array_t<double>({n, py::ssize_t(12)}, out.columns.data());
+  d["states"] = py::array_t<double>({n, ns}, out.states.data());
+  d["state_names"] = out.state_names;
+  if (!out.thrust.empty())
+    d["thrust"] = py::array_t<double>({n, py::ssize_t(4)}, out.thrust.data());
+  if (!out.references.empty())
+    d["references"] = py::array_t<double>({n, py::ssize_t(3)}, out.references.data());
+  d["steps"] = out.steps;
+  d["rejected"] = out.rejected;
+  d["samples"] = out.samples;
+  d["final_time"] = out.final_time;
+  return d;
+}
+
 void bind_simulate(py::module_& m) {
   m.def(
       "_simulate",
       [](const AnyModel& model, const py::object& thrust, double duration, double dt,
          const std::string& stepper, double rtol, double atol, const Eigen::VectorXd& x0, double t0,
          const py::object& thrust_times, double initial_step, std::size_t max_rejections,
-         double normalize_tolerance) {
+         double normalize_tolerance, const std::string& actuators, double time_constant,
+         double max_thrust) {
         SimArgs a;
         a.thrust = thrust_from_python(thrust, thrust_times, t0, dt);
         a.t0 = t0;
@@ -188,25 +301,20 @@ void bind_simulate(py::module_& m) {
         a.options.initial_step = initial_step;
         a.options.max_rejections = max_rejections;
         a.options.normalize_tolerance = normalize_tolerance;
+        a.actuators = actuators;
+        a.time_constant = time_constant;
+        a.max_thrust = max_thrust;
         SimOut out;
         {
           py::gil_scoped_release release;
           out = model.simulate(a);
         }
-        const auto n = static_cast<py::ssize_t>(out.t.size());
-        const auto ns = static_cast<py::ssize_t>(model.state_size());
-        py::dict d;
-        d["t"] = py::array_t<double>(n, out.t.data());
-        d["columns"] = py::array_t<double>({n, py::ssize_t(12)}, out.columns.data());
-        d["states"] = py::array_t<double>({n, ns}, out.states.data());
-        d["steps"] = out.steps;
-        d["rejected"] = out.rejected;
-        d["final_time"] = out.final_time;
-        return d;
+        return sim_dict(out);
       },
       py::arg("model"), py::arg("thrust"), py::arg("duration"), py::arg("dt"), py::arg("stepper"),
       py::arg("rtol"), py::arg("atol"), py::arg("x0"), py::arg("t0"), py::arg("thrust_times"),
       py::arg("initial_step"), py::arg("max_rejections"), py::arg("normalize_tolerance"),
+      py::arg("actuators"), py::arg("time_constant"), py::arg("max_thrust"),
       "Core of lumbricus.simulate (use that): runs simulate() in C++ and returns a dict of "
       "numpy arrays.");
 }

@@ -1,6 +1,9 @@
 // The vehicle from Python: the fang2021 preset, a vehicle from a dict (the C++ parts as nested
 // dicts, the paper's damping names as keys) and back, its matrices as numpy arrays.
 #include <lumbricus/presets/fang2021.hpp>
+#ifdef LUMBRICUS_PY_JSON
+#include <lumbricus/external/json/vehicle_file.hpp>
+#endif
 
 #include "common.hpp"
 
@@ -151,7 +154,9 @@ Vehicle(d) / Vehicle.from_dict(d) builds one from a dict of the form to_dict() w
    "restoring": {"weight": W, "buoyancy": B, "r_g": [...], "r_b": [...]} (default 0),
    "thrusters": 6x4 matrix B, or {"L_L": .., "L_R": .., "L_F": .., "L_B": ..} (the paper's
                 four-propeller layout, arms [m])}
-Every value is validated as in C++ (ValueError naming the field and the rule).)")
+Every value is validated as in C++ (ValueError naming the field and the rule).
+Vehicle.from_json_file(path) / to_json_file(path) read and write the vehicle files of
+data/vehicles/ (lumbricus::json).)")
       .def(py::init(&from_dict), py::arg("d"))
       .def_static("from_dict", &from_dict, py::arg("d"), "A vehicle from a dict (see Vehicle).")
       .def("to_dict", &to_dict,
@@ -181,6 +186,37 @@ Every value is validated as in C++ (ValueError naming the field and the rule).)"
       .def_property_readonly(
           "thruster_matrix", [](const VehicleD& v) { return Mat(v.thrusters().matrix()); },
           "B (6x4): tau = B f [N, N m] for f = F_L, F_R, F_F, F_B [N]")
+#ifdef LUMBRICUS_PY_JSON
+      .def_static("from_json_file", &json::read_vehicle_file<4>, py::arg("path"),
+                  R"doc(A vehicle from a vehicle file (data/vehicles/*.json; the format of
+include/lumbricus/external/json/vehicle_file.hpp and docs/vehicles.md: SI units, body frame
+x forward, y starboard, z down, "convention" "paper" or "fossen"), read by the C++
+lumbricus::json::read_vehicle_file. Four thrusters (F_L, F_R, F_F, F_B order). Raises
+InvalidParameter (a ValueError) whose .parameter is "<path>: <JSON path>", e.g.
+"fang.json: damping.Y_v|v|: must be non-negative (got -3)".)doc")
+      .def_static(
+          "from_json",
+          [](const std::string& text) { return json::read_vehicle<4>(json::parse(text)); },
+          py::arg("text"),
+          "A vehicle from the text of a vehicle file (see from_json_file); InvalidParameter "
+          "naming the JSON path (\"(document)\" for malformed JSON, with line and column).")
+      .def(
+          "to_json",
+          [](const VehicleD& v, const std::string& name) {
+            return json::write_vehicle(v, name).dump(2) + "\n";
+          },
+          py::arg("name") = "",
+          "The vehicle file text (lumbricus::json::write_vehicle: paper convention, matrix "
+          "forms, 17 significant digits): Vehicle.from_json(v.to_json()) is v exactly.")
+      .def(
+          "to_json_file",
+          [](const VehicleD& v, const std::string& path, const std::string& name) {
+            json::write_vehicle_file(path, v, name);
+          },
+          py::arg("path"), py::arg("name") = "",
+          "Writes the vehicle file (lumbricus::json::write_vehicle_file; the text of to_json); "
+          "InvalidParameter if the file cannot be written.")
+#endif
       .def("__repr__", [](const VehicleD& v) {
         return "Vehicle(mass=" + detail::to_string_value(v.rigid_body().mass()) + " kg)";
       });

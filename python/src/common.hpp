@@ -9,7 +9,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,7 @@
 #include <lumbricus/analysis/steady_state.hpp>
 #include <lumbricus/integration/realtime.hpp>
 #include <lumbricus/integration/simulate.hpp>
+#include <lumbricus/integration/stepper_registry.hpp>
 #include <lumbricus/models/registry.hpp>
 #include <lumbricus/multimode/transition.hpp>
 #include <lumbricus/vehicle/vehicle.hpp>
@@ -67,18 +70,72 @@ struct SimArgs {
   double t0 = 0.0, duration = 0.0, dt = 0.01;
   std::string stepper = "rk4";
   double rtol = 1e-6, atol = 1e-9;
-  Eigen::VectorXd x0;  ///< initial model state
+  /// Initial state: the swimming model's (actuators at rest) or, with actuators, the whole
+  /// actuated state.
+  Eigen::VectorXd x0;
   SimulationOptions options;
+  /// Actuator dynamics (maneuver --actuators): "ideal" (thrust as commanded), "lag" (thrust-level
+  /// lag) or "propeller" (propellers and motors), the latter two from
+  /// presets/fang2021_actuators.hpp.
+  std::string actuators = "ideal";
+  double time_constant = 0.0;  ///< lag / motor time constant [s] (0: the preset's 0.1 s)
+  double max_thrust = 0.0;     ///< per-propeller thrust limit [N] (0: none / the preset's)
 };
 
 /// What simulate() hands back: observation times, the CSV columns (pose, velocity) and the
 /// model states, one row per observation.
 struct SimOut {
   std::vector<double> t;
-  std::vector<double> columns;  ///< n x 12: x y z phi theta psi u v w p q r
-  std::vector<double> states;   ///< n x state_size
-  std::size_t steps = 0, rejected = 0;
+  std::vector<double> columns;           ///< n x 12: x y z phi theta psi u v w p q r
+  std::vector<double> states;            ///< n x state_names.size()
+  std::vector<std::string> state_names;  ///< names of the state components
+  /// n x 4 F_L F_R F_F F_B [N]: the delivered thrust (actuated) or the held controller output
+  /// (sampled); empty otherwise.
+  std::vector<double> thrust;
+  std::vector<double> references;  ///< n x 3 psi_ref z_ref u_ref [rad, m, m/s] (autopilot)
+  std::size_t steps = 0, rejected = 0, samples = 0;
   double final_time = 0.0;
+};
+
+/// Appends one observation to `out`: time t [s], the pose eta (global) and body velocity nu as
+/// the 12 CSV columns, and the state x. `plus_zero`: + 0.0, no negative zeros (as the maneuver
+/// tool's CSV; the autopilot tool writes the values as they are).
+template <class State>
+void record(SimOut& out, double t, const Vector6<double>& eta, const Vector6<double>& nu,
+            const State& x, bool plus_zero = true) {
+  const double z = plus_zero ? 0.0 : -0.0;  // x + -0.0 is x, negative zeros included
+  out.t.push_back(t);
+  for (int i = 0; i < 6; ++i) out.columns.push_back(eta(i) + z);
+  for (int i = 0; i < 6; ++i) out.columns.push_back(nu(i) + z);
+  for (int i = 0; i < x.size(); ++i) out.states.push_back(x(i));
+}
+
+/// The names of the state components of a model type.
+template <class Model>
+std::vector<std::string> state_names_of() {
+  std::vector<std::string> n;
+  for (int i = 0; i < Model::state_size; ++i) n.push_back(Model::state_name(i));
+  return n;
+}
+
+/// Arguments of simulate_sampled() from Python: a controller f(t, x) -> 4 forces [N] called
+/// once per sample period, its output held.
+struct SampledArgs {
+  py::object controller;  ///< callable (t [s], x: the model state) -> F_L, F_R, F_F, F_B [N]
+  double t0 = 0.0, duration = 0.0, period = 0.1;
+  double step = 0.0;  ///< rk4 step [s] (0: one step per period)
+  Eigen::VectorXd x0;
+  SimulationOptions options;
+};
+
+/// Arguments of the built-in autopilots (the autopilot tool's run, from rest at the origin).
+struct AutopilotArgs {
+  std::optional<double> speed, heading, depth;  ///< set-points [m/s], [rad], [m]
+  double duration = 120.0;                      ///< [s]
+  double rate = 10.0;                           ///< controller sample rate [Hz]
+  double step = 0.01;                           ///< rk4 step [s]
+  double max_thrust = 10.0;                     ///< per propeller [N]
+  std::optional<std::uint64_t> seed;            ///< sensor noise (SensorSpec::typical())
 };
 
 /// A trim result without the model type: fixed-size members as dynamic Eigen objects.
@@ -153,6 +210,9 @@ class AnyModel {
   [[nodiscard]] virtual analysis::IdentificationResult identify(
       const std::vector<analysis::SteadyTrial>& trials, const std::vector<std::string>& names,
       const analysis::IdentificationOptions& o) const = 0;
+  // bindings_control.cpp
+  [[nodiscard]] virtual SimOut simulate_sampled(const SampledArgs& args) const = 0;
+  [[nodiscard]] virtual SimOut autopilot(const AutopilotArgs& args) const = 0;
   // bindings_multimode.cpp
   [[nodiscard]] virtual TransitionOut transition(const TransitionArgs& args) const = 0;
   // bindings_realtime.cpp
@@ -172,9 +232,7 @@ class ModelImpl final : public AnyModel {
   [[nodiscard]] std::string name() const override { return std::string(model_name<M>()); }
   [[nodiscard]] int state_size() const override { return M::state_size; }
   [[nodiscard]] std::vector<std::string> state_names() const override {
-    std::vector<std::string> n;
-    for (int i = 0; i < M::state_size; ++i) n.push_back(M::state_name(i));
-    return n;
+    return state_names_of<M>();
   }
   [[nodiscard]] std::vector<std::string> dof_names() const override {
     static constexpr const char* names[6] = {"u", "v", "w", "p", "q", "r"};
@@ -221,6 +279,8 @@ class ModelImpl final : public AnyModel {
   [[nodiscard]] analysis::IdentificationResult identify(
       const std::vector<analysis::SteadyTrial>& trials, const std::vector<std::string>& names,
       const analysis::IdentificationOptions& o) const override;
+  [[nodiscard]] SimOut simulate_sampled(const SampledArgs& args) const override;
+  [[nodiscard]] SimOut autopilot(const AutopilotArgs& args) const override;
   [[nodiscard]] TransitionOut transition(const TransitionArgs& args) const override;
   [[nodiscard]] std::unique_ptr<AnyRealtime> realtime(const Eigen::VectorXd& x0, double t0,
                                                       const RealtimeOptions& o) const override;
@@ -233,6 +293,27 @@ class ModelImpl final : public AnyModel {
 /// invalid_parameter("model") for an unknown name.
 std::shared_ptr<AnyModel> make_model(const std::string& name, const VehicleD& vehicle,
                                      const Current<double>& current);
+
+/// Calls f(stepper) with a fresh rk4 or dopri5 (dense output, atol, rtol) stepper for Model:
+/// the steppers of the actuated runs (as the maneuver tool's actuated runs: fewer
+/// instantiations than every stepper); invalid_parameter("stepper") starting with `why`
+/// otherwise.
+template <class Model, class F>
+void with_rk4_or_dopri5(const std::string& name, double atol, double rtol, const char* why, F&& f) {
+  if (name == "rk4") {
+    steppers::rk4<Model> s;
+    f(s);
+  } else if (name == "dopri5") {
+    auto s = steppers::make_dense<steppers::dopri5<Model>>(atol, rtol);
+    f(s);
+  } else {
+    throw invalid_parameter("stepper",
+                            std::string(why) + " one of rk4|dopri5 (got '" + name + "')");
+  }
+}
+
+/// A SimOut as the dict lumbricus.Result reads (numpy arrays; with the GIL).
+py::dict sim_dict(const SimOut& out);
 
 /// A ThrustSpec from a Python object: 4 numbers, an (m, 4) array with `times` (None: t0 + k dt),
 /// or a callable f(t, x). invalid_parameter("thrust"/"thrust_times") for anything else.
@@ -249,6 +330,7 @@ void bind_model(py::module_& m);
 void bind_simulate(py::module_& m);
 void bind_analysis(py::module_& m);
 void bind_gait(py::module_& m);
+void bind_control(py::module_& m);
 void bind_multimode(py::module_& m);
 void bind_realtime(py::module_& m);
 

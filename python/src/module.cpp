@@ -43,6 +43,7 @@ PYBIND11_MODULE(_core, m) {
   bind_model(m);
   bind_simulate(m);
   bind_analysis(m);
+  bind_control(m);
   bind_gait(m);
   bind_multimode(m);
   bind_realtime(m);
