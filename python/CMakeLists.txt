@@ -2,10 +2,12 @@
 # core `lumbricus._core` (python/src/). Importable from the build tree
 # (PYTHONPATH=<build>/python) and installed with the component "python".
 #
-# Compile time: the module instantiates every model with every stepper, trim, the maps and the
-# loop. Each concept source (bindings_<concept>.cpp) is compiled once per group of models
-# through a generated wrapper that defines LUMBRICUS_PY_MODELS, so the groups compile in
-# parallel; -O2 (measured no slower than -O3 here, and faster to compile); no LTO.
+# Compile time: the module instantiates every model with every stepper, the actuated models
+# (lag, propeller) with rk4 and dopri5, the sampled loops with rk4, trim, the maps and the loop.
+# Each concept source (bindings_<concept>.cpp) is compiled once per group of models through a
+# generated wrapper that defines LUMBRICUS_PY_MODELS, so the groups compile in parallel; the
+# small sources share translation units (unity groups below); -O2 (measured no slower than -O3
+# here, and faster to compile); no LTO.
 set(src ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set(gen ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(lumbricus_python_sources ${src}/module.cpp ${src}/bindings_vehicle.cpp
@@ -39,13 +41,21 @@ set(P ::lumbricus::Planar<>)
 set(V ::lumbricus::Vertical<>)
 set(E ::lumbricus::SixDof<>)
 set(Q ::lumbricus::python::SixDofQuat)
-lumbricus_python_instantiate(simulate "${S}+${H}+${SY}" "${P}+${V}" "${E}" "${Q}")
+lumbricus_python_instantiate(simulate "${S}+${H}+${SY}+${P}" "${V}+${E}+${Q}")
 lumbricus_python_instantiate(analysis "${S}+${H}+${SY}+${P}" "${V}+${E}+${Q}")
 lumbricus_python_instantiate(control "${S}+${H}+${SY}+${P}+${V}+${E}+${Q}")
 lumbricus_python_instantiate(multimode "${S}+${H}+${SY}+${P}+${V}+${E}+${Q}")
 lumbricus_python_instantiate(realtime "${S}+${H}+${SY}+${P}+${V}+${E}+${Q}")
 
 pybind11_add_module(lumbricus_python MODULE NO_EXTRAS ${lumbricus_python_sources})
+# Fewer translation units (each parses pybind11, Eigen and the library again, ~10 s): the
+# bindings without model instantiations in one, the sampled loops (control, real-time loop,
+# transition: rk4 on every model) in another.
+set_target_properties(lumbricus_python PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+set_source_files_properties(${src}/module.cpp ${src}/bindings_vehicle.cpp ${src}/bindings_model.cpp
+                            ${src}/bindings_gait.cpp PROPERTIES UNITY_GROUP bindings)
+set_source_files_properties(${gen}/control_0.cpp ${gen}/realtime_0.cpp ${gen}/multimode_0.cpp
+                            PROPERTIES UNITY_GROUP loops)
 target_include_directories(lumbricus_python PRIVATE ${src})
 target_link_libraries(lumbricus_python PRIVATE lumbricus::lumbricus lumbricus_warnings
                       Threads::Threads)
