@@ -6,7 +6,8 @@
    against SciPy solve_ivp RK45 on the same equations (Eq. 4, constants read from the bound
    preset) at the same tolerances, in this process. Target: lumbricus >= 50x faster.
 2. The 41 x 41 Fig. 13 turning map (F_L, F_R in [-10, 10] N, one thread) from Python against
-   the same map in C++ (tests/reference.cpp --time-map). Target: within 10 %.
+   the same map in C++ (tests/reference.cpp --time-map), in interleaved rounds. Target: within
+   10 %.
 
 CPU time (time.process_time, std::clock), median of repeats: the machine may be shared.
 
@@ -64,17 +65,31 @@ def main():
     lum_state = run.model_states[-1]
     err = float(np.max(np.abs(sol.y[:, -1] - lum_state) / np.maximum(1.0, np.abs(lum_state))))
 
+    # Interleaved rounds, so that both sides see the same machine: on a shared VM a neighbour
+    # on the other hyperthread inflates CPU time by up to ~1.8x for as long as it runs, and
+    # one block of Python repeats followed by one block of C++ repeats compares two different
+    # machines. Each round: 9 maps from Python, then 9 in C++; the ratio is the median of the
+    # rounds' ratios of medians.
     grid = lb.linspace(-10.0, 10.0, 41)
-    py_map_t, _ = cpu(lambda: lb.turning_map(model, grid, grid, threads=1), 41)
-    out = subprocess.run([sys.argv[1], "--time-map", "41"], check=True, capture_output=True,
-                         text=True).stdout.split("\n")
-    cpp_map_t = statistics.median(float(line.split()[0]) for line in out if line.strip())
+    py_times, cpp_times, ratios = [], [], []
+    for _ in range(15):
+        py_round, _ = cpu(lambda: lb.turning_map(model, grid, grid, threads=1), 9)
+        out = subprocess.run([sys.argv[1], "--time-map", "9"], check=True, capture_output=True,
+                             text=True).stdout.split("\n")
+        cpp_round = statistics.median(float(line.split()[0]) for line in out if line.strip())
+        py_times.append(py_round)
+        cpp_times.append(cpp_round)
+        ratios.append(py_round / cpp_round)
+    py_map_t = statistics.median(py_times)
+    cpp_map_t = statistics.median(cpp_times)
+    map_ratio = statistics.median(ratios)
 
     res = {
         "circle_lumbricus_s": lum_t, "circle_scipy_s": sci_t, "circle_ratio": sci_t / lum_t,
         "circle_steps_lumbricus": run.steps, "circle_steps_scipy": len(sol.t) - 1,
         "circle_final_state_rel_diff": err,
-        "map_python_s": py_map_t, "map_cpp_s": cpp_map_t, "map_ratio": py_map_t / cpp_map_t,
+        "map_python_s": py_map_t, "map_cpp_s": cpp_map_t, "map_ratio": map_ratio,
+        "map_ratio_spread": [min(ratios), max(ratios)],
     }
     print("circle manoeuvre, 60 s, dopri5 / RK45 at rtol 1e-3, atol 1e-6 (CPU time, median):")
     print(f"  lumbricus from Python  {lum_t * 1e6:10.1f} us  ({run.steps} steps)")
@@ -84,7 +99,8 @@ def main():
     print("turning map 41 x 41 (SurgeYaw, one thread, CPU time, median):")
     print(f"  from Python            {py_map_t * 1e3:10.2f} ms")
     print(f"  C++                    {cpp_map_t * 1e3:10.2f} ms")
-    print(f"  Python / C++           {py_map_t / cpp_map_t:10.3f}     (target <= 1.10)")
+    print(f"  Python / C++           {map_ratio:10.3f}     (target <= 1.10; median of 15 "
+          f"interleaved rounds, {min(ratios):.3f} .. {max(ratios):.3f})")
     if "--json" in sys.argv:
         print(json.dumps(res))
     return 0
