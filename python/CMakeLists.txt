@@ -2,10 +2,12 @@
 # core `lumbricus._core` (python/src/). Importable from the build tree
 # (PYTHONPATH=<build>/python) and installed with the component "python".
 #
-# Compile time: the module instantiates every model with every stepper, trim, the maps and the
-# loop. Each concept source (bindings_<concept>.cpp) is compiled once per group of models
-# through a generated wrapper that defines LUMBRICUS_PY_MODELS, so the groups compile in
-# parallel; -O2 (measured no slower than -O3 here, and faster to compile); no LTO.
+# Compile time: the module instantiates every model with every stepper, the actuated models
+# (lag, propeller) with rk4 and dopri5, the sampled loops with rk4, trim, the maps and the loop.
+# Each concept source (bindings_<concept>.cpp) is compiled once per group of models through a
+# generated wrapper that defines LUMBRICUS_PY_MODELS, so the groups compile in parallel; the
+# small sources share translation units (unity groups below); -O2 (measured no slower than -O3
+# here, and faster to compile); no LTO.
 set(src ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set(gen ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(lumbricus_python_sources ${src}/module.cpp ${src}/bindings_vehicle.cpp
@@ -39,16 +41,29 @@ set(P ::lumbricus::Planar<>)
 set(V ::lumbricus::Vertical<>)
 set(E ::lumbricus::SixDof<>)
 set(Q ::lumbricus::python::SixDofQuat)
-lumbricus_python_instantiate(simulate "${S}+${H}+${SY}" "${P}+${V}" "${E}" "${Q}")
+lumbricus_python_instantiate(simulate "${S}+${H}+${SY}+${P}" "${V}+${E}+${Q}")
 lumbricus_python_instantiate(analysis "${S}+${H}+${SY}+${P}" "${V}+${E}+${Q}")
+lumbricus_python_instantiate(control "${S}+${H}+${SY}+${P}+${V}+${E}+${Q}")
 lumbricus_python_instantiate(multimode "${S}+${H}+${SY}+${P}+${V}+${E}+${Q}")
 lumbricus_python_instantiate(realtime "${S}+${H}+${SY}+${P}+${V}+${E}+${Q}")
 
 pybind11_add_module(lumbricus_python MODULE NO_EXTRAS ${lumbricus_python_sources})
+# Fewer translation units (each parses pybind11, Eigen and the library again, ~10 s): the
+# bindings without model instantiations in one, the sampled loops (control, real-time loop,
+# transition: rk4 on every model) in another.
+set_target_properties(lumbricus_python PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+set_source_files_properties(${src}/module.cpp ${src}/bindings_vehicle.cpp ${src}/bindings_model.cpp
+                            ${src}/bindings_gait.cpp PROPERTIES UNITY_GROUP bindings)
+set_source_files_properties(${gen}/control_0.cpp ${gen}/realtime_0.cpp ${gen}/multimode_0.cpp
+                            PROPERTIES UNITY_GROUP loops)
 target_include_directories(lumbricus_python PRIVATE ${src})
 target_link_libraries(lumbricus_python PRIVATE lumbricus::lumbricus lumbricus_warnings
                       Threads::Threads)
 target_compile_options(lumbricus_python PRIVATE -O2)
+if(TARGET lumbricus_json)  # Vehicle.from_json_file / to_json_file (data/vehicles/*.json)
+  target_link_libraries(lumbricus_python PRIVATE lumbricus::json)
+  target_compile_definitions(lumbricus_python PRIVATE LUMBRICUS_PY_JSON=1)
+endif()
 set_target_properties(lumbricus_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lumbricus
@@ -91,6 +106,10 @@ if(LUMBRICUS_BUILD_TESTS)
   if(TARGET maneuver)
     list(APPEND env "LUMBRICUS_MANEUVER=$<TARGET_FILE:maneuver>")
   endif()
+  if(TARGET autopilot)
+    list(APPEND env "LUMBRICUS_AUTOPILOT=$<TARGET_FILE:autopilot>")
+  endif()
+  list(APPEND env "LUMBRICUS_VEHICLES=${PROJECT_SOURCE_DIR}/data/vehicles")
   file(GLOB lumbricus_pytests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
   foreach(t IN LISTS lumbricus_pytests)
     get_filename_component(name ${t} NAME_WE)
