@@ -37,8 +37,8 @@ level, speed 0) unless commanded.
 )" + closed_loop::actuator_flags_help(15) +
     R"(  --noise      sensor noise and bias seed (SensorSpec::typical()); default: exact sensors
   --csv        write t,x,y,z,phi,theta,psi,u,v,w,p,q,r,F_L,F_R,F_F,F_B,psi_ref,z_ref,u_ref
-               (SI units, angles in rad; F_*: delivered thrust; *_ref are the set-points) to
-               FILE
+               (SI units, angles in rad; u..r over ground, as maneuver's; F_*: delivered
+               thrust; *_ref are the set-points) to FILE
   --png        plot the step responses (fraction of each step against time) to FILE
 At least one of --heading, --depth, --speed is required.
 Output: per commanded channel, rise time (10-90 %), overshoot, 2 % settling time, final error.
@@ -54,7 +54,7 @@ struct Channel {
 };
 
 double value_of(const closed_loop::Row& r, int index) {
-  return index == 0 ? r.nu(0) : index == 1 ? r.eta(5) : r.eta(2);
+  return index == 0 ? r.nu_r(0) : index == 1 ? r.eta(5) : r.eta(2);  // speed through water
 }
 }  // namespace
 

@@ -42,7 +42,9 @@ struct Options {
 /// One output row (every sample).
 struct Row {
   double t = 0;
-  lumbricus::Vector6<double> eta, nu;        // true pose and body velocity
+  lumbricus::Vector6<double> eta;            // true pose
+  lumbricus::Vector6<double> nu;             // body velocity over ground, nu_r + nu_c (the CSV)
+  lumbricus::Vector6<double> nu_r;           // body velocity through the water (the metrics)
   lumbricus::Vector4<double> force;          // delivered F_L F_R F_F F_B [N]
   double psi_ref = 0, z_ref = 0, u_ref = 0;  // set-points [rad, m, m/s]
   std::size_t wp = 0;                        // active waypoint

@@ -54,7 +54,8 @@ Result simulate_loop(const Plant& plant, Loop& loop, Controller& controller, con
     Row row;
     row.t = t;
     row.eta = Plant::pose(x);
-    row.nu = Plant::velocity(x);
+    row.nu_r = Plant::velocity(x);
+    row.nu = plant.velocity(x, t);  // over ground: the CSV columns u..r, as maneuver's
     res.max_roll = std::max(res.max_roll, std::abs(row.eta(3)));
     if constexpr (requires { plant.thrust(x, c, t); })
       row.force = plant.thrust(x, c, t);  // delivered: from the actuator states

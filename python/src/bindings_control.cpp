@@ -121,9 +121,8 @@ SimOut ModelImpl<M>::autopilot(const AutopilotArgs& a) const {
     SimOut out;
     out.state_names = state_names_of<M>();
     auto observe = [&](const state_type& x, double t, const Eigen::Vector4d& f) {
-      // u..r as the autopilot tool's CSV: the state's velocity (relative to the water), the
-      // values as they are.
-      record(out, t, M::pose(x), M::velocity(x), x, false);
+      // u..r as the autopilot tool's CSV: the velocity over ground, the values as they are.
+      record(out, t, M::pose(x), m.velocity(x, t), x, false);
       for (int i = 0; i < 4; ++i) out.thrust.push_back(f(i));
       out.references.push_back(loop.setpoint().heading);
       out.references.push_back(loop.setpoint().depth);
