@@ -103,16 +103,24 @@ SimOut ModelImpl<M>::autopilot(const AutopilotArgs& a) const {
     sp.speed = a.speed.value_or(0.0);
     sp.heading = a.heading.value_or(0.0);
     sp.depth = a.depth.value_or(0.0);
-    const double X = m.vehicle().damping().X_uu * sp.speed * std::abs(sp.speed);
-    const TrimOut tr = still.trim(Eigen::Vector4d(X / 2, X / 2, 0, 0), analysis::TrimOptions{});
+    // The allocation weighs the loads the autopilots command (X, Z, M, N), as the tool's
+    // (examples/support/closed_loop_run.hpp), and the plants' trim is the tool's, operation for
+    // operation, so that the two runs agree to the last digit.
+    Vector6<double> weights;
+    weights << 1, 0, 1, 0, 1, 1;
+    const ctl::ThrustAllocator<double, 4> alloc(m.vehicle().thrusters(),
+                                                Eigen::Vector4d::Constant(-a.max_thrust),
+                                                Eigen::Vector4d::Constant(a.max_thrust), weights);
+    Vector6<double> nu_d = Vector6<double>::Zero(), tau_d = Vector6<double>::Zero();
+    nu_d(0) = sp.speed;
+    tau_d(0) = m.vehicle().damping().force(nu_d)(0);
+    const TrimOut tr =
+        still.trim(Eigen::Vector4d(alloc.pseudo_inverse() * tau_d), analysis::TrimOptions{});
     if (tr.status != analysis::to_string(analysis::TrimStatus::converged))
       throw invalid_parameter("speed", "no steady state at this speed: " + tr.message);
     ctl::AutopilotConfig cfg;
     cfg.channels = channels;
     cfg.max_thrust = a.max_thrust;
-    const ctl::ThrustAllocator<double, 4> alloc(m.vehicle().thrusters(),
-                                                Eigen::Vector4d::Constant(-a.max_thrust),
-                                                Eigen::Vector4d::Constant(a.max_thrust));
     const ctl::Autopilot ap(cfg, ctl::autopilot_plants(still.model(), tr.jacobian),
                             m.vehicle().damping(), alloc);
     const ctl::Sensors sensors =
