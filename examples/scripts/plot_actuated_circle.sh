@@ -4,13 +4,11 @@
 # reads CSV_PREFIXactuated_{ideal,lag,propeller}.csv; writes PNG_PREFIXactuated_circle_trajectory.png
 # and PNG_PREFIXactuated_circle_transient.png. Needs gnuplot (scripts/install-deps.sh installs gnuplot-nox).
 set -eu
-if [ $# -ne 2 ]; then echo "usage: plot_actuated_circle.sh CSV_PREFIX PNG_PREFIX" >&2; exit 2; fi
+. "$(dirname "$0")/lib.sh"
+plot_args plot_actuated_circle.sh 2 "CSV_PREFIX PNG_PREFIX" "$@"
 p=$1
 o=$2
-if ! command -v gnuplot >/dev/null 2>&1; then
-  echo "plot_actuated_circle.sh: gnuplot not found (scripts/install-deps.sh installs gnuplot-nox)" >&2
-  exit 3
-fi
+need_gnuplot plot_actuated_circle.sh
 gnuplot >/dev/null <<GP
 set terminal pngcairo size 800,700 noenhanced
 set datafile separator ','

@@ -1,28 +1,14 @@
 #!/bin/sh
 # Plots the CSV of examples/fig10_transition (t,mode,x,y,z,psi,u,speed,deployment,module_x)
 # into a PNG: position and speed over time, with the crawling / expanding / swimming phases.
-#   plot_fig10.sh [--install] CSV PNG
-# Needs gnuplot. With --install a missing gnuplot is installed (apt-get install -y gnuplot-nox,
-# as root); without it the script says so and exits 3, leaving the CSV as the result.
+#   plot_fig10.sh CSV PNG
+# Needs gnuplot (scripts/install-deps.sh installs gnuplot-nox); without it exits 3.
 set -eu
 
-install=0
-if [ "${1:-}" = "--install" ]; then install=1; shift; fi
-if [ $# -ne 2 ]; then
-  echo "usage: plot_fig10.sh [--install] CSV PNG" >&2
-  exit 2
-fi
+. "$(dirname "$0")/lib.sh"
+plot_args plot_fig10.sh 2 "CSV PNG" "$@"
 csv=$1 png=$2
-
-if ! command -v gnuplot >/dev/null 2>&1; then
-  if [ "$install" -eq 1 ]; then
-    apt-get install -y gnuplot-nox >/dev/null
-  else
-    echo "plot_fig10.sh: gnuplot not found; install it with 'apt-get install -y gnuplot-nox'" \
-         "or rerun with --install (no PNG written)" >&2
-    exit 3
-  fi
-fi
+need_gnuplot plot_fig10.sh
 
 gnuplot >/dev/null <<GP
 set terminal pngcairo size 1000,700 noenhanced

@@ -5,13 +5,11 @@
 # CSV_PREFIXfig12d_sinking.csv; writes PNG_PREFIXfig12ab_trajectory.png, PNG_PREFIXfig12b_speed.png,
 # PNG_PREFIXfig12cd_speed.png. Needs gnuplot (scripts/install-deps.sh installs gnuplot-nox).
 set -eu
-if [ $# -ne 2 ]; then echo "usage: plot_fig12.sh CSV_PREFIX PNG_PREFIX" >&2; exit 2; fi
+. "$(dirname "$0")/lib.sh"
+plot_args plot_fig12.sh 2 "CSV_PREFIX PNG_PREFIX" "$@"
 p=$1
 o=$2
-if ! command -v gnuplot >/dev/null 2>&1; then
-  echo "plot_fig12.sh: gnuplot not found (scripts/install-deps.sh installs gnuplot-nox)" >&2
-  exit 3
-fi
+need_gnuplot plot_fig12.sh
 gnuplot >/dev/null <<GP
 set terminal pngcairo size 800,700 noenhanced
 set datafile separator ','

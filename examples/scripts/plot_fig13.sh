@@ -8,15 +8,13 @@
 # and writes PNG_PREFIXfig13{a,b,c}.png; a directory stands for DIR/).
 # Needs gnuplot (scripts/install-deps.sh installs gnuplot-nox).
 set -euo pipefail
-if [ $# -ne 2 ]; then echo "usage: plot_fig13.sh CSV_PREFIX PNG_PREFIX" >&2; exit 2; fi
+. "$(dirname "$0")/lib.sh"
+plot_args plot_fig13.sh 2 "CSV_PREFIX PNG_PREFIX" "$@"
 p="$1"
 o="$2"
 if [ -d "$p" ]; then p="${p%/}/"; fi
 if [ -d "$o" ]; then o="${o%/}/"; fi
-if ! command -v gnuplot >/dev/null 2>&1; then
-  echo "plot_fig13.sh: gnuplot not found (scripts/install-deps.sh installs gnuplot-nox)" >&2
-  exit 3
-fi
+need_gnuplot plot_fig13.sh
 for f in fig13a.csv fig13bc.csv; do
   [ -f "${p}$f" ] || { echo "plot_fig13.sh: ${p}$f not found (run fig13_locomotion_maps first)" >&2; exit 1; }
 done

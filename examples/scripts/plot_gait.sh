@@ -1,27 +1,13 @@
 #!/bin/sh
 # Plots the CSV of examples/fig14_gait_speeds or examples/fig6_pipe_crawl into a PNG.
-#   plot_gait.sh [--install] fig14|fig6 CSV PNG
-# Needs gnuplot. With --install a missing gnuplot is installed (apt-get install -y gnuplot-nox,
-# as root); without it the script says so and exits 3, leaving the CSV as the result.
+#   plot_gait.sh fig14|fig6 CSV PNG
+# Needs gnuplot (scripts/install-deps.sh installs gnuplot-nox); without it exits 3.
 set -eu
 
-install=0
-if [ "${1:-}" = "--install" ]; then install=1; shift; fi
-if [ $# -ne 3 ]; then
-  echo "usage: plot_gait.sh [--install] fig14|fig6 CSV PNG" >&2
-  exit 2
-fi
+. "$(dirname "$0")/lib.sh"
+plot_args plot_gait.sh 3 "fig14|fig6 CSV PNG" "$@"
 kind=$1 csv=$2 png=$3
-
-if ! command -v gnuplot >/dev/null 2>&1; then
-  if [ "$install" -eq 1 ]; then
-    apt-get install -y gnuplot-nox >/dev/null
-  else
-    echo "plot_gait.sh: gnuplot not found; install it with 'apt-get install -y gnuplot-nox'" \
-         "or rerun with --install (no PNG written)" >&2
-    exit 3
-  fi
-fi
+need_gnuplot plot_gait.sh
 
 case "$kind" in
   fig14)
