@@ -94,11 +94,7 @@ void BM_realtime_propeller(benchmark::State& state) {
     total += ticks;
     benchmark::DoNotOptimize(loop.state());
   }
-  using benchmark::Counter;
-  state.counters["ns/tick"] = Counter(double(total) * 1e-9, Counter::kIsRate | Counter::kInvert);
-  state.counters["p50_ns"] = rep.compute.p50 * 1e9;
-  state.counters["p99_ns"] = rep.compute.p99 * 1e9;
-  state.counters["max_ns"] = rep.compute.max * 1e9;
+  set_tick_counters(state, total, rep);
 }
 BENCHMARK(BM_realtime_propeller)->Name("realtime_loop/SixDofEuler/propeller")->UseRealTime();
 

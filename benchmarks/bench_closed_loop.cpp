@@ -42,11 +42,7 @@ void BM_closed_loop_tick(benchmark::State& state) {
     total += ticks;
     benchmark::DoNotOptimize(rt.state());
   }
-  using benchmark::Counter;
-  state.counters["ns/tick"] = Counter(double(total) * 1e-9, Counter::kIsRate | Counter::kInvert);
-  state.counters["p50_ns"] = rep.compute.p50 * 1e9;
-  state.counters["p99_ns"] = rep.compute.p99 * 1e9;
-  state.counters["max_ns"] = rep.compute.max * 1e9;
+  set_tick_counters(state, total, rep);
 }
 // Arg 0: exact sensors; 1: sensor noise; 2: the same loop open (constant forces), the reference.
 BENCHMARK(BM_closed_loop_tick)->Name("closed_loop_tick/SixDofQuaternion")->Arg(0)->UseRealTime();

@@ -21,11 +21,8 @@ void BM_realtime_loop(benchmark::State& state) {
   }
   using benchmark::Counter;
   state.counters["ticks/s"] = Counter(double(total), Counter::kIsRate);
-  state.counters["ns/tick"] = Counter(double(total) * 1e-9, Counter::kIsRate | Counter::kInvert);
   state.counters["RTF"] = Counter(double(total) * kStep, Counter::kIsRate);
-  state.counters["p50_ns"] = rep.compute.p50 * 1e9;
-  state.counters["p99_ns"] = rep.compute.p99 * 1e9;
-  state.counters["max_ns"] = rep.compute.max * 1e9;
+  set_tick_counters(state, total, rep);
 }
 BENCHMARK(BM_realtime_loop<SurgeYaw<>>)->Name("realtime_loop/SurgeYaw")->UseRealTime();
 BENCHMARK(BM_realtime_loop<SixDof<>>)->Name("realtime_loop/SixDofEuler")->UseRealTime();

@@ -2,6 +2,8 @@
 // Shared pieces of the benchmark suite: the models, their busy states, the inputs, counters.
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
+
 #include <lumbricus/integration/realtime.hpp>
 #include <lumbricus/lumbricus.hpp>
 
@@ -56,6 +58,17 @@ inline void set_step_counters(benchmark::State& state, double steps, double dt) 
 
 // Fixed rk4 steps of kStep of `model` under the constant `command` from x0 (restarted every
 // kRestart steps), one step per benchmark iteration.
+/// Counters of a real-time loop benchmark: mean wall time per tick over `ticks` ticks, and the
+/// compute-time statistics (p50, p99, max) of the last run's report [ns].
+inline void set_tick_counters(benchmark::State& state, std::uint64_t ticks,
+                              const RealtimeReport& rep) {
+  using benchmark::Counter;
+  state.counters["ns/tick"] = Counter(double(ticks) * 1e-9, Counter::kIsRate | Counter::kInvert);
+  state.counters["p50_ns"] = rep.compute.p50 * 1e9;
+  state.counters["p99_ns"] = rep.compute.p99 * 1e9;
+  state.counters["max_ns"] = rep.compute.max * 1e9;
+}
+
 template <class Model, class Command>
 void rk4_steps(benchmark::State& state, const Model& model, const Command& command,
                const typename Model::state_type& x0) {
