@@ -1,5 +1,6 @@
 #pragma once
-// Hand-written baseline: the fang2021 robot's SurgeYaw and six-DOF (Euler) equations in plain
+// Hand-written baseline: the fang2021 robot's equations for every model (Surge, Heave, SurgeYaw,
+// Planar, Vertical, six DOF Euler and quaternion) in plain
 // C++ (no Eigen, no odeint), stepped by a hand-written classical Runge-Kutta 4. It is what the
 // library's generic code is measured against (benchmarks) and checked against (tests).
 //
@@ -80,6 +81,78 @@ struct SurgeYaw {
   }
 };
 
+// Surge, state [x u]: x' = u, (m + lambda11) u' = F_L + F_R - X_uu u|u|.
+struct Surge {
+  static constexpr int n = 2;
+  const Params* p;
+  const double* f;
+  void operator()(const double* x, double* dx) const {
+    const double u = x[1];
+    dx[0] = u;
+    dx[1] = (f[0] + f[1] - p->X_uu * u * std::fabs(u)) * p->invM[0];
+  }
+};
+
+// Heave, state [z w] (z down): z' = w, (m + lambda33) w' = F_F + F_B - Z_w|w| w|w|.
+struct Heave {
+  static constexpr int n = 2;
+  const Params* p;
+  const double* f;
+  void operator()(const double* x, double* dx) const {
+    const double w = x[1];
+    dx[0] = w;
+    dx[1] = (f[2] + f[3] - p->Z_ww * w * std::fabs(w)) * p->invM[2];
+  }
+};
+
+// Planar surge-sway-yaw, state [x y psi u v r], M = diag(M0, M1, M5) on (u, v, r):
+//   x' = u cos psi - v sin psi, y' = u sin psi + v cos psi, psi' = r,
+//   M0 u' = F_L + F_R + M1 v r - X_uu u|u|,
+//   M1 v' = -M0 u r - Y_v|v| v|v|,
+//   M5 r' = L_L F_L - L_R F_R - (M1 - M0) u v - N_r|r| r|r|  (the Munk moment).
+struct Planar {
+  static constexpr int n = 6;
+  const Params* p;
+  const double* f;
+  void operator()(const double* x, double* dx) const {
+    const double psi = x[2], u = x[3], v = x[4], r = x[5];
+    const double* M = p->M;
+    const double a0 = M[0] * u, a1 = M[1] * v;
+    const double c0 = -(r * a1), c1 = r * a0, c5 = u * a1 - v * a0;
+    const double cp = std::cos(psi), sp = std::sin(psi);
+    dx[0] = cp * u - sp * v;
+    dx[1] = sp * u + cp * v;
+    dx[2] = r;
+    dx[3] = (f[0] + f[1] - c0 - p->X_uu * u * std::fabs(u)) * p->invM[0];
+    dx[4] = (-c1 - p->Y_vv * v * std::fabs(v)) * p->invM[1];
+    dx[5] = (p->L_L * f[0] - p->L_R * f[1] - c5 - p->N_rr * r * std::fabs(r)) * p->invM[5];
+  }
+};
+
+// Vertical surge-heave-pitch, state [x z theta u w q], M = diag(M0, M2, M4) on (u, w, q):
+//   x' = u cos theta + w sin theta, z' = -u sin theta + w cos theta, theta' = q,
+//   M0 u' = F_L + F_R - M2 w q - X_uu u|u|,
+//   M2 w' = F_F + F_B + M0 u q - Z_w|w| w|w|,
+//   M4 q' = -L_F F_F + L_B F_B - (M0 - M2) u w - M_q|q| q|q|.
+struct Vertical {
+  static constexpr int n = 6;
+  const Params* p;
+  const double* f;
+  void operator()(const double* x, double* dx) const {
+    const double theta = x[2], u = x[3], w = x[4], q = x[5];
+    const double* M = p->M;
+    const double a0 = M[0] * u, a2 = M[2] * w;
+    const double c0 = q * a2, c2 = -(q * a0), c4 = w * a0 - u * a2;
+    const double ct = std::cos(theta), st = std::sin(theta);
+    dx[0] = ct * u + st * w;
+    dx[1] = -st * u + ct * w;
+    dx[2] = q;
+    dx[3] = (f[0] + f[1] - c0 - p->X_uu * u * std::fabs(u)) * p->invM[0];
+    dx[4] = (f[2] + f[3] - c2 - p->Z_ww * w * std::fabs(w)) * p->invM[2];
+    dx[5] = (-p->L_F * f[2] + p->L_B * f[3] - c4 - p->M_qq * q * std::fabs(q)) * p->invM[4];
+  }
+};
+
 // Six DOF, Euler ZYX attitude, state [x y z phi theta psi u v w p q r]:
 //   eta' = J(eta) nu,  M nu' = tau - C(nu) nu - d(nu)   (g = 0),
 //   C(nu) nu = [w x a1 ; v x a1 + w x a2], a1 = M_11 v, a2 = M_22 w (rigid body + added mass,
@@ -120,6 +193,50 @@ struct SixDofEuler {
     dx[3] = pp + sf * tt * q + cf * tt * r;
     dx[4] = cf * q - sf * r;
     dx[5] = (sf * q + cf * r) / ct;
+  }
+};
+
+// Six DOF, unit-quaternion attitude, state [x y z qw qx qy qz u v w p q r]: the same kinetics
+// as SixDofEuler; p' = R(q) [u v w] (R from the normalised quaternion), q' = 1/2 q (x) [0 p q r].
+struct SixDofQuaternion {
+  static constexpr int n = 13;
+  const Params* p;
+  const double* f;
+  void operator()(const double* x, double* dx) const {
+    const double u = x[7], v = x[8], w = x[9], pp = x[10], q = x[11], r = x[12];
+    const double* M = p->M;
+    const double a1x = M[0] * u, a1y = M[1] * v, a1z = M[2] * w;
+    const double a2x = M[3] * pp, a2y = M[4] * q, a2z = M[5] * r;
+    const double c0 = q * a1z - r * a1y;
+    const double c1 = r * a1x - pp * a1z;
+    const double c2 = pp * a1y - q * a1x;
+    const double c3 = (v * a1z - w * a1y) + (q * a2z - r * a2y);
+    const double c4 = (w * a1x - u * a1z) + (r * a2x - pp * a2z);
+    const double c5 = (u * a1y - v * a1x) + (pp * a2y - q * a2x);
+    const double X = f[0] + f[1], Z = f[2] + f[3];
+    const double Mt = -p->L_F * f[2] + p->L_B * f[3], N = p->L_L * f[0] - p->L_R * f[1];
+    dx[7] = (X - c0 - p->X_uu * u * std::fabs(u)) * p->invM[0];
+    dx[8] = (-c1 - p->Y_vv * v * std::fabs(v)) * p->invM[1];
+    dx[9] = (Z - c2 - p->Z_ww * w * std::fabs(w)) * p->invM[2];
+    dx[10] = (-c3 - p->K_p * pp) * p->invM[3];
+    dx[11] = (Mt - c4 - p->M_qq * q * std::fabs(q)) * p->invM[4];
+    dx[12] = (N - c5 - p->N_rr * r * std::fabs(r)) * p->invM[5];
+    const double q0 = x[3], q1 = x[4], q2 = x[5], q3 = x[6];
+    const double nq = std::sqrt(q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3);
+    const double qw = q0 / nq, qx = q1 / nq, qy = q2 / nq, qz = q3 / nq;
+    const double R00 = 1 - 2 * (qy * qy + qz * qz), R01 = 2 * (qx * qy - qz * qw),
+                 R02 = 2 * (qx * qz + qy * qw);
+    const double R10 = 2 * (qx * qy + qz * qw), R11 = 1 - 2 * (qx * qx + qz * qz),
+                 R12 = 2 * (qy * qz - qx * qw);
+    const double R20 = 2 * (qx * qz - qy * qw), R21 = 2 * (qy * qz + qx * qw),
+                 R22 = 1 - 2 * (qx * qx + qy * qy);
+    dx[0] = R00 * u + R01 * v + R02 * w;
+    dx[1] = R10 * u + R11 * v + R12 * w;
+    dx[2] = R20 * u + R21 * v + R22 * w;
+    dx[3] = -0.5 * (q1 * pp + q2 * q + q3 * r);
+    dx[4] = 0.5 * (q0 * pp + q2 * r - q3 * q);
+    dx[5] = 0.5 * (q0 * q + q3 * pp - q1 * r);
+    dx[6] = 0.5 * (q0 * r + q1 * q - q2 * pp);
   }
 };
 

@@ -99,13 +99,17 @@ LUMBRICUS_MODEL_BENCHMARKS(Vertical<>, "Vertical");
 LUMBRICUS_MODEL_BENCHMARKS(SixDof<>, "SixDofEuler");
 LUMBRICUS_MODEL_BENCHMARKS(SixDofQ, "SixDofQuaternion");
 
-BENCHMARK(BM_baseline_derivative<lumbricus_baseline::SurgeYaw, SurgeYaw<>>)
-    ->Name("derivative_baseline/SurgeYaw");
-BENCHMARK(BM_baseline_rk4<lumbricus_baseline::SurgeYaw, SurgeYaw<>>)->Name("rk4_baseline/SurgeYaw");
-BENCHMARK(BM_baseline_derivative<lumbricus_baseline::SixDofEuler, SixDof<>>)
-    ->Name("derivative_baseline/SixDofEuler");
-BENCHMARK(BM_baseline_rk4<lumbricus_baseline::SixDofEuler, SixDof<>>)
-    ->Name("rk4_baseline/SixDofEuler");
+#define LUMBRICUS_BASELINE_BENCHMARKS(B, M, NAME)                                                 \
+  BENCHMARK(BM_baseline_derivative<lumbricus_baseline::B, M>)->Name("derivative_baseline/" NAME); \
+  BENCHMARK(BM_baseline_rk4<lumbricus_baseline::B, M>)->Name("rk4_baseline/" NAME)
+
+LUMBRICUS_BASELINE_BENCHMARKS(Surge, Surge<>, "Surge");
+LUMBRICUS_BASELINE_BENCHMARKS(Heave, Heave<>, "Heave");
+LUMBRICUS_BASELINE_BENCHMARKS(SurgeYaw, SurgeYaw<>, "SurgeYaw");
+LUMBRICUS_BASELINE_BENCHMARKS(Planar, Planar<>, "Planar");
+LUMBRICUS_BASELINE_BENCHMARKS(Vertical, Vertical<>, "Vertical");
+LUMBRICUS_BASELINE_BENCHMARKS(SixDofEuler, SixDof<>, "SixDofEuler");
+LUMBRICUS_BASELINE_BENCHMARKS(SixDofQuaternion, SixDofQ, "SixDofQuaternion");
 
 }  // namespace
 }  // namespace lumbricus_bench

@@ -119,16 +119,17 @@ class RatioReporter : public benchmark::ConsoleReporter {
 void print_ratios(const RatioReporter& rep) {
   std::printf(
       "\nlibrary / hand-written baseline (CPU time per call, same run; target for rk4 <= "
-      "1.10):\n");
-  for (const char* model : {"SurgeYaw", "SixDofEuler"}) {
+      "1.05):\n");
+  for (const char* model :
+       {"Surge", "Heave", "SurgeYaw", "Planar", "Vertical", "SixDofEuler", "SixDofQuaternion"}) {
     for (const char* what : {"derivative", "rk4"}) {
       const double lib = rep.time(std::string(what) + "/" + model);
       const double base = rep.time(std::string(what) + "_baseline/" + model);
       if (lib < 0 || base < 0) continue;
       std::printf(
-          "  %-10s %-12s library %8.1f ns  baseline %8.1f ns  ratio %.3f%s\n", what, model, lib,
+          "  %-10s %-16s library %8.1f ns  baseline %8.1f ns  ratio %.3f%s\n", what, model, lib,
           base, lib / base,
-          std::string(what) == "rk4" ? (lib / base <= 1.10 ? "  (met)" : "  (MISSED)") : "");
+          std::string(what) == "rk4" ? (lib / base <= 1.05 ? "  (met)" : "  (MISSED)") : "");
     }
   }
   for (const char* model : {"SurgeYaw", "SixDofEuler", "SixDofQuaternion"}) {
@@ -147,8 +148,13 @@ int main(int argc, char** argv) {
 #ifdef LUMBRICUS_BENCHMARK_NATIVE
   std::printf("built with -march=native (LUMBRICUS_BENCHMARK_NATIVE=ON)\n");
 #endif
+  check_baseline<Surge<>, lumbricus_baseline::Surge>("Surge");
+  check_baseline<Heave<>, lumbricus_baseline::Heave>("Heave");
   check_baseline<SurgeYaw<>, lumbricus_baseline::SurgeYaw>("SurgeYaw");
+  check_baseline<Planar<>, lumbricus_baseline::Planar>("Planar");
+  check_baseline<Vertical<>, lumbricus_baseline::Vertical>("Vertical");
   check_baseline<SixDof<>, lumbricus_baseline::SixDofEuler>("SixDofEuler");
+  check_baseline<SixDofQ, lumbricus_baseline::SixDofQuaternion>("SixDofQuat");
   print_sizes();
   print_circle();
   std::printf("\n");

@@ -178,3 +178,84 @@ TEST_CASE_TEMPLATE("models work in float and agree with double", Model, SurgeYaw
   CHECK(nu(0) > 0.1f);
   for (int i = 0; i < 6; ++i) CHECK(double(nu(i)) == Approx(nud(i)).epsilon(1e-3).scale(1.0));
 }
+
+namespace {
+// A vehicle of the kernel's structure (diagonal mass) with every direct damping term, a few
+// lift-type and cross terms, and restoring (W != B, r_b above r_g = 0), so that every branch of
+// the kernel is exercised.
+Vehicle<double, 4> busy_diagonal_vehicle() {
+  Damping<double> d = kVehicle.damping();
+  for (const char* name : {"X_u", "Y_v", "Z_w", "K_p|p|", "M_q", "N_r"}) d.set(name, 0.7);
+  d.set("Y_uv", 1.3).set("N_ur", -0.4).set("Z_uw", 0.9).set("M_uq", 0.2).set("X_vv", 0.3);
+  Restoring<double> g = kVehicle.restoring();
+  g.buoyancy = 1.02 * g.weight;
+  g.r_b = Vector3<double>(0.0, 0.0, -0.01);
+  return kVehicle.with_damping(d).with_restoring(g);
+}
+// Only the direct terms, one row with both linear and quadratic, one with neither.
+Vehicle<double, 4> direct_only_vehicle() {
+  Damping<double> d = kVehicle.damping();
+  d.set("X_u", 0.5).set("K_p", 0.0).set("K_p|p|", 0.0);
+  return kVehicle.with_damping(d);
+}
+
+template <class Model>
+void check_kernel_equals_general(const Vehicle<double, 4>& v, double tol) {
+  using S = typename Model::scalar_type;
+  const Model m(v.template cast<S>());
+  REQUIRE(m.uses_kernel());
+  std::uint64_t seed = 12345;
+  auto uniform = [&seed](double lo, double hi) {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * double(seed >> 11) * 0x1.0p-53;
+  };
+  for (int k = 0; k < 50; ++k) {
+    Vector6<double> eta, nu;
+    for (int i = 0; i < 6; ++i) {
+      eta(i) = uniform(-1.0, 1.0);
+      nu(i) = uniform(-1.5, 1.5);
+    }
+    const auto x = Model::make_state(eta.cast<S>(), nu.cast<S>());
+    typename Model::force_type f;
+    for (int i = 0; i < f.size(); ++i) f(i) = S(uniform(-10.0, 10.0));
+    typename Model::state_type a, b;
+    m.derivative(x, f, a, S(0));
+    m.derivative_general(x, f, b, S(0));
+    for (int i = 0; i < Model::state_size; ++i) {
+      INFO(Model::state_name(i), " at sample ", k);
+      CHECK(std::abs(double(a(i) - b(i))) <= tol * (1.0 + std::abs(double(b(i)))));
+    }
+  }
+}
+}  // namespace
+
+TEST_CASE_TEMPLATE("the structured derivative kernel equals the general path", Model, Surge<>,
+                   Heave<>, SurgeYaw<>, Planar<>, Vertical<>, SixDof<>,
+                   SixDof<double, QuaternionAttitude>, SurgeYaw<float>, SixDof<float>) {
+  const double tol =
+      std::is_same_v<typename Model::scalar_type, float> ? 1e-6 : 4.0 * 2.220446049250313e-16;
+  check_kernel_equals_general<Model>(kVehicle, tol);
+  check_kernel_equals_general<Model>(busy_diagonal_vehicle(), tol);
+  check_kernel_equals_general<Model>(direct_only_vehicle(), tol);
+}
+
+TEST_CASE("the kernel is taken only where the structure allows it") {
+  CHECK(SixDof<>(kVehicle).uses_kernel());
+  CHECK(SurgeYaw<>(kVehicle).uses_kernel());
+  // A current: the general path (the relative-velocity terms).
+  SurgeYaw<> m(kVehicle, Current<double>{Vector3<double>(0.2, 0.0, 0.0)});
+  CHECK_FALSE(m.uses_kernel());
+  m.set_current(Current<double>{});
+  CHECK(m.uses_kernel());
+  // A centre of gravity off the origin couples the mass matrix: the general path.
+  const auto rb = RigidBody<double>::principal(kM, 0.05, 0.7, 0.7, Vector3<double>(0.0, 0.0, 0.02));
+  Restoring<double> g = kVehicle.restoring();
+  g.r_g = Vector3<double>(0.0, 0.0, 0.02);
+  const Vehicle<double, 4> offset(rb, kVehicle.added_mass(), kVehicle.damping(), g,
+                                  kVehicle.thrusters());
+  CHECK_FALSE(SixDof<>(offset).uses_kernel());
+  CHECK_FALSE(Planar<>(offset).uses_kernel());
+  // Surge alone: the off-diagonal terms of r_g = (0, 0, z) couple u with q, not with u.
+  CHECK_FALSE(Surge<>(offset).uses_kernel());
+  CHECK(Heave<>(offset).uses_kernel());
+}

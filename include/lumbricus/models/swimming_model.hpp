@@ -138,6 +138,7 @@ class SwimmingModel {
     has_restoring_ = true;
     if constexpr (std::is_floating_point_v<Scalar>) {
       has_restoring_ = !(g.weight == g.buoyancy && g.r_g * g.weight == g.r_b * g.buoyancy);
+      detect_kernel_structure();
     }
   }
 
@@ -177,6 +178,7 @@ class SwimmingModel {
     current_ = c;
     has_current_ = !current_.is_zero();
     time_varying_ = current_.is_time_varying();
+    kernel_ = kernel_structure_ && !has_current_;
     if (time_varying_) fluid_mass_ = g.buoyancy * vehicle_.rigid_body().mass() / g.weight;
   }
   /// @copydoc set_current
@@ -262,10 +264,27 @@ class SwimmingModel {
   }
 
   /// @brief The state derivative at time t [s] for thrust forces f [N]: dxdt = f(x, tau = B f, t).
+  ///
+  /// Takes the structured kernel when uses_kernel() (see there), else the general path;
+  /// both give the same result to round-off.
   void derivative(const state_type& x, const force_type& f, state_type& dxdt,
                   const Scalar& t) const {
     derivative_active(x, velocity_vector(B_a_ * f), dxdt, t);  // only the active rows of B f
   }
+  /// @brief The state derivative at time t [s] for thrust forces f [N] by the general path
+  /// (dense mass-matrix products, every damping term of the active rows), never the kernel:
+  /// the reference the kernel is tested against. Same arguments and units as derivative().
+  void derivative_general(const state_type& x, const force_type& f, state_type& dxdt,
+                          const Scalar& t) const {
+    derivative_active<false>(x, velocity_vector(B_a_ * f), dxdt, t);
+  }
+  /// @brief Whether derivative() takes the structured scalar kernel: a floating-point scalar,
+  /// no current, and a mass matrix M = M_RB + M_A whose active columns are diagonal (no
+  /// inertial coupling into or out of the active rows: r_g = 0 and diagonal added mass, as for
+  /// the paper's robot). The kernel evaluates only the active rows, drops at compile time every
+  /// Coriolis and kinematic term of a held velocity, and at run time every damping coefficient
+  /// that is zero; restoring and lift-type terms are kept. Changes with set_current().
+  [[nodiscard]] bool uses_kernel() const { return kernel_; }
   /// @brief The state derivative without a time: for a model whose current does not vary in
   /// time (none, or constant). @throws simulation_error if the current varies in time.
   void derivative(const state_type& x, const force_type& f, state_type& dxdt) const {
@@ -297,7 +316,9 @@ class SwimmingModel {
           "the current varies in time: call derivative(x, f, dxdt, t) with the time", 0.0);
   }
 
-  // The derivative at time t for the active rows tau_a of the body load.
+  // The derivative at time t for the active rows tau_a of the body load; AllowKernel = false
+  // forces the general path.
+  template <bool AllowKernel = true>
   void derivative_active(const state_type& x, const velocity_vector& tau_a, state_type& dxdt,
                          const Scalar& t) const {
     Eigen::Matrix<Scalar, velocity_size, 1> nu_a = x.template tail<velocity_size>();
@@ -326,6 +347,13 @@ class SwimmingModel {
     // gathered to the active rows before it is summed (the inactive rows are then dead code).
     Eigen::Matrix<Scalar, velocity_size, 1> rhs_a;
     Vector3<Scalar> v_c;  // v_c(t), global frame (set on the current path only)
+    if constexpr (AllowKernel && std::is_floating_point_v<Scalar>) {
+      if (kernel_) {
+        kernel_kinetics(x, nu, R, tau_a, dxdt);
+        kernel_kinematics(x, nu, R, T, dxdt);
+        return;
+      }
+    }
     if (has_current_) {
       // nu = nu_r + nu_c: the state holds nu_r (inactive components 0).
       v_c = time_varying_ ? current_.at(t) : current_.velocity;
@@ -436,6 +464,178 @@ class SwimmingModel {
  private:
   static constexpr int idx(int i) { return DofSet::index[static_cast<std::size_t>(i)]; }
 
+  // ---- The structured kernel (floating-point scalars; see uses_kernel()) ----
+  // Damping row k (X..N) holds only its direct terms c_lin nu_k + c_quad nu_k|nu_k|; which of
+  // the two are non-zero is a per-row code, bit 0 linear, bit 1 quadratic.
+  void detect_kernel_structure() {
+    const Matrix6<Scalar>& M = vehicle_.mass_matrix();
+    bool diagonal = true;
+    for (int j = 0; j < velocity_size; ++j)
+      for (int i = 0; i < 6; ++i)
+        if (i != idx(j) && M(i, idx(j)) != Scalar(0)) diagonal = false;
+    for (int k = 0; k < 6; ++k) mass_diag_[k] = M(k, k);
+    for (int i = 0; i < velocity_size; ++i) minv_diag_[i] = Minv_(i, i);
+    const Damping<Scalar>& d = vehicle_.damping();
+    const Scalar* lin[6] = {&d.X_u, &d.Y_v, &d.Z_w, &d.K_p, &d.M_q, &d.N_r};
+    const Scalar* quad[6] = {&d.X_uu,     &d.Y_v_absv, &d.Z_w_absw,
+                             &d.K_p_absp, &d.M_q_absq, &d.N_r_absr};
+    Damping<Scalar> rest = d;  // the terms the direct form does not hold
+    for (int k = 0; k < 6; ++k) {
+      damp_lin_[k] = *lin[k];
+      damp_quad_[k] = *quad[k];
+      damp_code_[k] = static_cast<unsigned char>((*lin[k] != Scalar(0) ? 1 : 0) |
+                                                 (*quad[k] != Scalar(0) ? 2 : 0));
+    }
+    rest.X_u = rest.Y_v = rest.Z_w = rest.K_p = rest.M_q = rest.N_r = Scalar(0);
+    rest.X_uu = rest.Y_v_absv = rest.Z_w_absw = rest.K_p_absp = rest.M_q_absq = rest.N_r_absr =
+        Scalar(0);
+    direct_damping_ = true;
+    for (const auto& e : Damping<Scalar>::table())
+      if (rest.*(e.member) != Scalar(0)) direct_damping_ = false;
+    kernel_structure_ = diagonal;
+    kernel_ = kernel_structure_ && !has_current_;
+  }
+
+  static constexpr bool active(int k) { return ((active_mask() >> k) & 1u) != 0u; }
+  static constexpr bool both(int i, int j) { return active(i) && active(j); }
+
+  // n_I a_J - n_K a_L with the products of a held velocity dropped (a_j = M_jj n_j is zero
+  // exactly when n_j is held). Only called when at least one product is present.
+  template <int I, int J, int K, int L>
+  static Scalar kernel_diff(const Scalar* n, const Scalar* a) {
+    if constexpr (both(I, J) && both(K, L))
+      return n[I] * a[J] - n[K] * a[L];
+    else if constexpr (both(I, J))
+      return n[I] * a[J];
+    else
+      return -(n[K] * a[L]);
+  }
+  template <int I, int J, int K, int L>
+  static constexpr bool kernel_has() {
+    return both(I, J) || both(K, L);
+  }
+  // Row k of C(nu) nu = [w x a1 ; v x a1 + w x a2], a = M nu (diagonal M), pruned; a row with
+  // no term left is the constant 0, folded away where it is subtracted.
+  template <int K>
+  static Scalar kernel_coriolis(const Scalar* n, const Scalar* a) {
+    if constexpr (K < 3) {
+      constexpr int i1 = K == 0 ? 4 : K == 1 ? 5 : 3, j1 = K == 0 ? 2 : K == 1 ? 0 : 1;
+      constexpr int i2 = K == 0 ? 5 : K == 1 ? 3 : 4, j2 = K == 0 ? 1 : K == 1 ? 2 : 0;
+      if constexpr (kernel_has<i1, j1, i2, j2>())
+        return kernel_diff<i1, j1, i2, j2>(n, a);
+      else
+        return Scalar(0);
+    } else {
+      // (v x a1)_k + (w x a2)_k, k = K - 3
+      constexpr int k = K - 3;
+      constexpr int p = (k + 1) % 3, q = (k + 2) % 3;
+      constexpr bool first = kernel_has<p, q, q, p>(),
+                     second = kernel_has<3 + p, 3 + q, 3 + q, 3 + p>();
+      if constexpr (first && second)
+        return kernel_diff<p, q, q, p>(n, a) + kernel_diff<3 + p, 3 + q, 3 + q, 3 + p>(n, a);
+      else if constexpr (first)
+        return kernel_diff<p, q, q, p>(n, a);
+      else if constexpr (second)
+        return kernel_diff<3 + p, 3 + q, 3 + q, 3 + p>(n, a);
+      else
+        return Scalar(0);
+    }
+  }
+  // Damping row k of the direct form, the zero coefficients skipped (a predictable branch,
+  // off the data path).
+  Scalar kernel_direct_damping(int k, const Scalar& v) const {
+    using std::abs;
+    switch (damp_code_[k]) {
+      case 1: return damp_lin_[k] * v;
+      case 2: return damp_quad_[k] * v * abs(v);
+      case 3: return damp_lin_[k] * v + damp_quad_[k] * v * abs(v);
+      default: return Scalar(0);
+    }
+  }
+
+  template <int... I>
+  void kernel_rows(const Scalar* n, const Scalar* a, const Vector6<Scalar>& nu,
+                   const velocity_vector& tau_a, velocity_vector& rhs,
+                   std::integer_sequence<int, I...>) const {
+    if (direct_damping_) {
+      ((rhs(I) =
+            tau_a(I) - kernel_coriolis<idx(I)>(n, a) - kernel_direct_damping(idx(I), n[idx(I)])),
+       ...);
+    } else {
+      const velocity_vector d =
+          active_damping(nu, std::make_integer_sequence<int, velocity_size>{});
+      ((rhs(I) = tau_a(I) - kernel_coriolis<idx(I)>(n, a) - d(I)), ...);
+    }
+  }
+
+  // M_aa nu_dot = tau - C(nu) nu - d(nu) - g(eta), M diagonal on the active columns.
+  void kernel_kinetics(const state_type& x, const Vector6<Scalar>& nu, const Matrix3<Scalar>& R,
+                       const velocity_vector& tau_a, state_type& dxdt) const {
+    Scalar n[6], a[6];
+    for (int i = 0; i < velocity_size; ++i) {
+      n[idx(i)] = x(pose_size + i);
+      a[idx(i)] = mass_diag_[idx(i)] * n[idx(i)];
+    }
+    velocity_vector rhs;
+    kernel_rows(n, a, nu, tau_a, rhs, std::make_integer_sequence<int, velocity_size>{});
+    if (has_restoring_) {
+      const Vector6<Scalar> g = vehicle_.restoring().vector(R);
+      for (int i = 0; i < velocity_size; ++i) rhs(i) -= g(idx(i));
+    }
+    for (int i = 0; i < velocity_size; ++i) dxdt(pose_size + i) = minv_diag_[i] * rhs(i);
+  }
+
+  // Global velocity component k (x, y, z) = sum over the active linear velocities j of
+  // R(k, j) nu_j; all three active: Eigen's product, as on the general path.
+  template <int K>
+  static Scalar kernel_position_rate(const Vector6<Scalar>& nu, const Matrix3<Scalar>& R) {
+    if constexpr (active(0) && active(1) && active(2)) {
+      return (R * nu.template head<3>())(K);
+    } else if constexpr (active(0) && active(1)) {
+      return R(K, 0) * nu(0) + R(K, 1) * nu(1);
+    } else if constexpr (active(0) && active(2)) {
+      return R(K, 0) * nu(0) + R(K, 2) * nu(2);
+    } else if constexpr (active(1) && active(2)) {
+      return R(K, 1) * nu(1) + R(K, 2) * nu(2);
+    } else if constexpr (active(0)) {
+      return R(K, 0) * nu(0);
+    } else if constexpr (active(1)) {
+      return R(K, 1) * nu(1);
+    } else if constexpr (active(2)) {
+      return R(K, 2) * nu(2);
+    } else {
+      return Scalar(0);
+    }
+  }
+  template <int... I>
+  static void kernel_pose_rates(const Vector6<Scalar>& nu, const Matrix3<Scalar>& R,
+                                const Matrix3<Scalar>& T, state_type& dxdt,
+                                std::integer_sequence<int, I...>) {
+    (kernel_pose_rate<pose_index[static_cast<std::size_t>(I)]>(nu, R, T, dxdt(I)), ...);
+  }
+  template <int K>
+  static void kernel_pose_rate(const Vector6<Scalar>& nu, const Matrix3<Scalar>& R,
+                               const Matrix3<Scalar>& T, Scalar& out) {
+    if constexpr (K < 3) {
+      out = kernel_position_rate<K>(nu, R);
+    } else if constexpr (has_theta && (has_phi || has_psi)) {
+      out = (T * nu.template tail<3>())(K - 3);
+    } else {
+      out = nu(K);  // T = identity when only one angle can move
+    }
+  }
+  void kernel_kinematics(const state_type& x, const Vector6<Scalar>& nu, const Matrix3<Scalar>& R,
+                         const Matrix3<Scalar>& T, state_type& dxdt) const {
+    if constexpr (is_quaternion) {
+      dxdt.template head<3>() = R * nu.template head<3>();
+      dxdt.template segment<4>(3) =
+          quaternion_rate<Scalar>(x.template segment<4>(3), nu.template tail<3>());
+    } else {
+      (void)x;
+      kernel_pose_rates(nu, R, T, dxdt, std::make_integer_sequence<int, pose_size>{});
+    }
+  }
+
   // True if the global position k (x, y, z) is one of the pose states.
   static constexpr bool held_position(int k) {
     if constexpr (is_quaternion) {
@@ -514,6 +714,13 @@ class SwimmingModel {
   Scalar fluid_mass_{0};  // rho V = B m / W, for the Froude-Krylov load of a time-varying current
   bool has_restoring_ = true;
   bool Minv_diagonal_ = false;
+  bool kernel_structure_ = false;  // diagonal active mass columns (floating-point scalars only)
+  bool kernel_ = false;            // kernel_structure_ and no current: derivative() uses the kernel
+  bool direct_damping_ = false;    // damping holds only the direct terms (lin, quadratic |.|)
+  unsigned char damp_code_[6] = {};  // per row: bit 0 linear term non-zero, bit 1 quadratic
+  Scalar damp_lin_[6] = {}, damp_quad_[6] = {};  // X_u..N_r and X_uu..N_r|r|
+  Scalar mass_diag_[6] = {};                     // M(k, k), M = M_RB + M_A
+  Scalar minv_diag_[velocity_size] = {};         // 1 / M_aa(i, i)
   Eigen::Matrix<Scalar, 6, velocity_size> M_RB_a_, M_A_a_, M_a_;
   Eigen::Matrix<Scalar, 6, 3> M_RB_lin_;  // M_RB(:, u v w): the rigid-body momentum of nu_c
   Eigen::Matrix<Scalar, velocity_size, NumThrusters> B_a_;  // active rows of the thruster map
