@@ -202,3 +202,64 @@ TEST_CASE("an initial step for adaptive runs with a long observation interval sa
   CHECK_THROWS_WITH_AS(simulate(sys, b, SurgeYaw<>::make_state(), 0.0, 1.0, 0.1, NullObserver{}, o),
                        doctest::Contains("initial_step"), invalid_parameter);
 }
+
+namespace {
+// n steps of `Stepper` from x0 under the forces f.
+template <class Model, class Stepper>
+typename Model::state_type steps_of(const Model& m, typename Model::state_type x,
+                                    const typename Model::force_type& f, int n, double dt) {
+  auto sys = make_system(m, f);
+  Stepper s;
+  for (int k = 0; k < n; ++k)
+    s.do_step(std::ref(sys), x, 0.01 * k, typename Model::scalar_type(dt));
+  return x;
+}
+template <class Model>
+void check_fused_equals_odeint() {
+  using S = typename Model::scalar_type;
+  const Model m(kVehicle.cast<S>());
+  Vector6<S> eta, nu;
+  eta << S(0.1), S(-0.2), S(0.3), S(0.1), S(0.2), S(0.3);
+  nu << S(0.5), S(0.1), S(0.05), S(0.1), S(0.05), S(0.2);
+  const auto x0 = Model::make_state(eta, nu);
+  const typename Model::force_type f(S(10), S(-5), S(1), S(0.5));
+  namespace ode = boost::numeric::odeint;
+  using X = typename Model::state_type;
+  const X a = steps_of<Model, steppers::rk4<Model>>(m, x0, f, 500, 0.01);
+  const X b = steps_of<Model, ode::runge_kutta4<X, S, X, S>>(m, x0, f, 500, 0.01);
+  CHECK((a - b).cwiseAbs().maxCoeff() == S(0));
+  const X c = steps_of<Model, steppers::euler<Model>>(m, x0, f, 500, 0.001);
+  const X d = steps_of<Model, ode::euler<X, S, X, S>>(m, x0, f, 500, 0.001);
+  CHECK((c - d).cwiseAbs().maxCoeff() == S(0));
+  // The out-of-place and given-derivative forms agree with the in-place one.
+  auto sys = make_system(m, f);
+  steppers::rk4<Model> s;
+  X in = x0, out, dxdt;
+  sys(in, dxdt, S(0));
+  s.do_step(std::ref(sys), in, dxdt, S(0), out, S(0.01));
+  X inplace = x0;
+  s.do_step(std::ref(sys), inplace, S(0), S(0.01));
+  CHECK((out - inplace).cwiseAbs().maxCoeff() == S(0));
+  s.do_step(std::ref(sys), in, S(0), out, S(0.01));
+  CHECK((out - inplace).cwiseAbs().maxCoeff() == S(0));
+  X given = x0;
+  s.do_step(std::ref(sys), given, dxdt, S(0), S(0.01));
+  CHECK((given - inplace).cwiseAbs().maxCoeff() == S(0));
+}
+}  // namespace
+
+TEST_CASE("the fused rk4 and Euler steppers are odeint's runge_kutta4 and euler bit for bit") {
+  check_fused_equals_odeint<Surge<>>();
+  check_fused_equals_odeint<SurgeYaw<>>();
+  check_fused_equals_odeint<SixDof<>>();
+  check_fused_equals_odeint<SixDof<double, QuaternionAttitude>>();
+  check_fused_equals_odeint<SixDof<float>>();
+  // odeint's own integrate functions take the fused stepper (Stepper concept).
+  SurgeYaw<> m(kVehicle);
+  auto sys = make_system(m, Vector4<double>(10, -5, 0, 0));
+  auto x = SurgeYaw<>::make_state();
+  const std::size_t n = boost::numeric::odeint::integrate_const(steppers::rk4<SurgeYaw<>>{},
+                                                                std::ref(sys), x, 0.0, 1.0, 0.01);
+  CHECK(n == 100);
+  CHECK(x(3) > 0.1);
+}

@@ -14,6 +14,7 @@
 #include <boost/numeric/odeint/external/eigen/eigen.hpp>
 
 #include <lumbricus/core/error.hpp>
+#include <lumbricus/integration/fused_rk.hpp>
 
 namespace lumbricus {
 
@@ -23,14 +24,19 @@ namespace lumbricus {
 namespace steppers {
 namespace odeint = boost::numeric::odeint;
 
-/// @brief Classical fourth-order Runge-Kutta (fixed step).
+/// @brief Classical fourth-order Runge-Kutta (fixed step): the fused stepper of
+/// fused_rk.hpp, bit for bit odeint's runge_kutta4 (which still plugs in as
+/// `odeint_rk4<Model>`).
 template <class Model>
-using rk4 = odeint::runge_kutta4<typename Model::state_type, typename Model::scalar_type,
-                                 typename Model::state_type, typename Model::scalar_type>;
-/// @brief Explicit Euler (fixed step, first order).
+using rk4 = fused_rk4<typename Model::state_type, typename Model::scalar_type>;
+/// @brief odeint's own runge_kutta4 for a model (the reference of the fused rk4).
 template <class Model>
-using euler = odeint::euler<typename Model::state_type, typename Model::scalar_type,
-                            typename Model::state_type, typename Model::scalar_type>;
+using odeint_rk4 = odeint::runge_kutta4<typename Model::state_type, typename Model::scalar_type,
+                                        typename Model::state_type, typename Model::scalar_type>;
+/// @brief Explicit Euler (fixed step, first order): the fused stepper, bit for bit odeint's
+/// euler.
+template <class Model>
+using euler = fused_euler<typename Model::state_type, typename Model::scalar_type>;
 /// @brief Dormand-Prince 5(4) error stepper (MATLAB's ode45 pair, FSAL).
 template <class Model>
 using dopri5 = odeint::runge_kutta_dopri5<typename Model::state_type, typename Model::scalar_type,

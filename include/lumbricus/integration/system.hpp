@@ -118,7 +118,8 @@ class System {
 
   /// @brief odeint's system signature.
   /// @throws invalid_parameter("input") when a run-time sized force vector has the wrong size
-  void operator()(const state_type& x, state_type& dxdt, const scalar_type& t) const {
+  [[gnu::always_inline]] inline void operator()(const state_type& x, state_type& dxdt,
+                                                const scalar_type& t) const {
     decltype(auto) f = input_(t, x);
     using R = std::decay_t<decltype(f)>;
     if constexpr (std::is_base_of_v<Eigen::MatrixBase<R>, R> &&

@@ -267,8 +267,8 @@ class SwimmingModel {
   ///
   /// Takes the structured kernel when uses_kernel() (see there), else the general path;
   /// both give the same result to round-off.
-  void derivative(const state_type& x, const force_type& f, state_type& dxdt,
-                  const Scalar& t) const {
+  [[gnu::always_inline]] inline void derivative(const state_type& x, const force_type& f,
+                                                state_type& dxdt, const Scalar& t) const {
     derivative_active(x, velocity_vector(B_a_ * f), dxdt, t);  // only the active rows of B f
   }
   /// @brief The state derivative at time t [s] for thrust forces f [N] by the general path
@@ -319,12 +319,28 @@ class SwimmingModel {
   // The derivative at time t for the active rows tau_a of the body load; AllowKernel = false
   // forces the general path.
   template <bool AllowKernel = true>
-  void derivative_active(const state_type& x, const velocity_vector& tau_a, state_type& dxdt,
-                         const Scalar& t) const {
-    Eigen::Matrix<Scalar, velocity_size, 1> nu_a = x.template tail<velocity_size>();
-    const Vector6<Scalar> nu = velocity(x);
-    Matrix3<Scalar> R;
-    Matrix3<Scalar> T;  // Euler-rate matrix, from the same sines and cosines as R
+  [[gnu::always_inline]] inline void derivative_active(const state_type& x,
+                                                       const velocity_vector& tau_a,
+                                                       state_type& dxdt, const Scalar& t) const {
+    if constexpr (AllowKernel && std::is_floating_point_v<Scalar>) {
+      if (kernel_) {  // small and inlined into the stepper; the general path is a call
+        const Vector6<Scalar> nu = velocity(x);
+        Matrix3<Scalar> R, T;
+        rotation_and_rates(x, R, T);
+        kernel_kinetics(x, nu, R, tau_a, dxdt);
+        kernel_kinematics(x, nu, R, T, dxdt);
+        return;
+      }
+    }
+    derivative_general_path(x, tau_a, dxdt, t);
+  }
+
+  // R (body -> global) and, where more than one angle moves with theta, the Euler-rate matrix T
+  // from the same sines and cosines (T is left unset otherwise: it is the identity on the moving
+  // angle).
+  [[gnu::always_inline]] static inline void rotation_and_rates(const state_type& x,
+                                                               Matrix3<Scalar>& R,
+                                                               Matrix3<Scalar>& T) {
     if constexpr (is_quaternion) {
       R = rotation_quaternion<Scalar>(x.template segment<4>(3));
     } else if constexpr (has_theta && (has_phi || has_psi)) {
@@ -343,17 +359,21 @@ class SwimmingModel {
     } else {
       R = rotation_of(pose_angles(x));
     }
+    (void)T;
+  }
+
+  // The general path: dense products, every damping term of the active rows, the current.
+  [[gnu::noinline]] void derivative_general_path(const state_type& x, const velocity_vector& tau_a,
+                                                 state_type& dxdt, const Scalar& t) const {
+    Eigen::Matrix<Scalar, velocity_size, 1> nu_a = x.template tail<velocity_size>();
+    const Vector6<Scalar> nu = velocity(x);
+    Matrix3<Scalar> R;
+    Matrix3<Scalar> T;  // Euler-rate matrix, from the same sines and cosines as R
+    rotation_and_rates(x, R, T);
     // Right-hand side: tau - C_RB(nu) nu - C_A(nu_r) nu_r - d(nu_r) - g(eta) + M_A nu_c_dot,
     // gathered to the active rows before it is summed (the inactive rows are then dead code).
     Eigen::Matrix<Scalar, velocity_size, 1> rhs_a;
     Vector3<Scalar> v_c;  // v_c(t), global frame (set on the current path only)
-    if constexpr (AllowKernel && std::is_floating_point_v<Scalar>) {
-      if (kernel_) {
-        kernel_kinetics(x, nu, R, tau_a, dxdt);
-        kernel_kinematics(x, nu, R, T, dxdt);
-        return;
-      }
-    }
     if (has_current_) {
       // nu = nu_r + nu_c: the state holds nu_r (inactive components 0).
       v_c = time_varying_ ? current_.at(t) : current_.velocity;
@@ -569,8 +589,10 @@ class SwimmingModel {
   }
 
   // M_aa nu_dot = tau - C(nu) nu - d(nu) - g(eta), M diagonal on the active columns.
-  void kernel_kinetics(const state_type& x, const Vector6<Scalar>& nu, const Matrix3<Scalar>& R,
-                       const velocity_vector& tau_a, state_type& dxdt) const {
+  [[gnu::always_inline]] inline void kernel_kinetics(const state_type& x, const Vector6<Scalar>& nu,
+                                                     const Matrix3<Scalar>& R,
+                                                     const velocity_vector& tau_a,
+                                                     state_type& dxdt) const {
     Scalar n[6], a[6];
     for (int i = 0; i < velocity_size; ++i) {
       n[idx(i)] = x(pose_size + i);
@@ -624,8 +646,11 @@ class SwimmingModel {
       out = nu(K);  // T = identity when only one angle can move
     }
   }
-  void kernel_kinematics(const state_type& x, const Vector6<Scalar>& nu, const Matrix3<Scalar>& R,
-                         const Matrix3<Scalar>& T, state_type& dxdt) const {
+  [[gnu::always_inline]] inline void kernel_kinematics(const state_type& x,
+                                                       const Vector6<Scalar>& nu,
+                                                       const Matrix3<Scalar>& R,
+                                                       const Matrix3<Scalar>& T,
+                                                       state_type& dxdt) const {
     if constexpr (is_quaternion) {
       dxdt.template head<3>() = R * nu.template head<3>();
       dxdt.template segment<4>(3) =
