@@ -18,10 +18,16 @@ Matrix3<Scalar> rotation_zyx(const Scalar& phi, const Scalar& theta, const Scala
   using std::sin;
   const Scalar cf = cos(phi), sf = sin(phi), ct = cos(theta), st = sin(theta), cp = cos(psi),
                sp = sin(psi);
-  Matrix3<Scalar> R;
-  R << cp * ct, -sp * cf + cp * st * sf, sp * sf + cp * cf * st,  //
-      sp * ct, cp * cf + sf * st * sp, -cp * sf + st * sp * cf,   //
-      -st, ct * sf, ct * cf;
+  Matrix3<Scalar> R;  // element by element: Eigen's comma initializer is not always inlined
+  R(0, 0) = cp * ct;
+  R(0, 1) = -sp * cf + cp * st * sf;
+  R(0, 2) = sp * sf + cp * cf * st;
+  R(1, 0) = sp * ct;
+  R(1, 1) = cp * cf + sf * st * sp;
+  R(1, 2) = -cp * sf + st * sp * cf;
+  R(2, 0) = -st;
+  R(2, 1) = ct * sf;
+  R(2, 2) = ct * cf;
   return R;
 }
 
@@ -47,10 +53,16 @@ Matrix3<Scalar> rotation_quaternion(const Vector4<Scalar>& q_in) {
   using std::sqrt;
   const Scalar n = sqrt(q_in.squaredNorm());
   const Scalar w = q_in(0) / n, x = q_in(1) / n, y = q_in(2) / n, z = q_in(3) / n;
-  Matrix3<Scalar> R;
-  R << 1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w),  //
-      2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w),   //
-      2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y);
+  Matrix3<Scalar> R;  // element by element: Eigen's comma initializer is not always inlined
+  R(0, 0) = 1 - 2 * (y * y + z * z);
+  R(0, 1) = 2 * (x * y - z * w);
+  R(0, 2) = 2 * (x * z + y * w);
+  R(1, 0) = 2 * (x * y + z * w);
+  R(1, 1) = 1 - 2 * (x * x + z * z);
+  R(1, 2) = 2 * (y * z - x * w);
+  R(2, 0) = 2 * (x * z - y * w);
+  R(2, 1) = 2 * (y * z + x * w);
+  R(2, 2) = 1 - 2 * (x * x + y * y);
   return R;
 }
 
@@ -59,10 +71,10 @@ template <class Scalar>
 Vector4<Scalar> quaternion_rate(const Vector4<Scalar>& q, const Vector3<Scalar>& omega) {
   const Scalar h(0.5);
   Vector4<Scalar> d;
-  d << -h * (q(1) * omega(0) + q(2) * omega(1) + q(3) * omega(2)),
-      h * (q(0) * omega(0) + q(2) * omega(2) - q(3) * omega(1)),
-      h * (q(0) * omega(1) + q(3) * omega(0) - q(1) * omega(2)),
-      h * (q(0) * omega(2) + q(1) * omega(1) - q(2) * omega(0));
+  d(0) = -h * (q(1) * omega(0) + q(2) * omega(1) + q(3) * omega(2));
+  d(1) = h * (q(0) * omega(0) + q(2) * omega(2) - q(3) * omega(1));
+  d(2) = h * (q(0) * omega(1) + q(3) * omega(0) - q(1) * omega(2));
+  d(3) = h * (q(0) * omega(2) + q(1) * omega(1) - q(2) * omega(0));
   return d;
 }
 

@@ -282,8 +282,9 @@ class SwimmingModel {
   /// no current, and a mass matrix M = M_RB + M_A whose active columns are diagonal (no
   /// inertial coupling into or out of the active rows: r_g = 0 and diagonal added mass, as for
   /// the paper's robot). The kernel evaluates only the active rows, drops at compile time every
-  /// Coriolis and kinematic term of a held velocity, and at run time every damping coefficient
-  /// that is zero; restoring and lift-type terms are kept. Changes with set_current().
+  /// Coriolis and kinematic term of a held velocity, and, when the damping holds only the
+  /// direct terms (X_u, X_u|u|, ..., N_r, N_r|r|), every other damping term; restoring and
+  /// lift-type terms are kept. Changes with set_current().
   [[nodiscard]] bool uses_kernel() const { return kernel_; }
   /// @brief The state derivative without a time: for a model whose current does not vary in
   /// time (none, or constant). @throws simulation_error if the current varies in time.
@@ -349,13 +350,26 @@ class SwimmingModel {
       const Vector3<Scalar> a = pose_angles(x);
       const Scalar cf = cos(a(0)), sf = sin(a(0)), ct = cos(a(1)), st = sin(a(1)), cp = cos(a(2)),
                    sp = sin(a(2));
-      R << cp * ct, -sp * cf + cp * st * sf, sp * sf + cp * cf * st,  //
-          sp * ct, cp * cf + sf * st * sp, -cp * sf + st * sp * cf,   //
-          -st, ct * sf, ct * cf;
+      // Element by element (Eigen's comma initializer is not always inlined).
+      R(0, 0) = cp * ct;
+      R(0, 1) = -sp * cf + cp * st * sf;
+      R(0, 2) = sp * sf + cp * cf * st;
+      R(1, 0) = sp * ct;
+      R(1, 1) = cp * cf + sf * st * sp;
+      R(1, 2) = -cp * sf + st * sp * cf;
+      R(2, 0) = -st;
+      R(2, 1) = ct * sf;
+      R(2, 2) = ct * cf;
       const Scalar tt = st / ct;
-      T << Scalar(1), sf * tt, cf * tt,  //
-          Scalar(0), cf, -sf,            //
-          Scalar(0), sf / ct, cf / ct;
+      T(0, 0) = Scalar(1);
+      T(0, 1) = sf * tt;
+      T(0, 2) = cf * tt;
+      T(1, 0) = Scalar(0);
+      T(1, 1) = cf;
+      T(1, 2) = -sf;
+      T(2, 0) = Scalar(0);
+      T(2, 1) = sf / ct;
+      T(2, 2) = cf / ct;
     } else {
       R = rotation_of(pose_angles(x));
     }
@@ -485,8 +499,8 @@ class SwimmingModel {
   static constexpr int idx(int i) { return DofSet::index[static_cast<std::size_t>(i)]; }
 
   // ---- The structured kernel (floating-point scalars; see uses_kernel()) ----
-  // Damping row k (X..N) holds only its direct terms c_lin nu_k + c_quad nu_k|nu_k|; which of
-  // the two are non-zero is a per-row code, bit 0 linear, bit 1 quadratic.
+  // Damping row k (X..N) may hold only its direct terms c_lin nu_k + c_quad nu_k|nu_k|
+  // (direct_damping_): then the kernel evaluates those two products and nothing else.
   void detect_kernel_structure() {
     const Matrix6<Scalar>& M = vehicle_.mass_matrix();
     bool diagonal = true;
@@ -503,8 +517,6 @@ class SwimmingModel {
     for (int k = 0; k < 6; ++k) {
       damp_lin_[k] = *lin[k];
       damp_quad_[k] = *quad[k];
-      damp_code_[k] = static_cast<unsigned char>((*lin[k] != Scalar(0) ? 1 : 0) |
-                                                 (*quad[k] != Scalar(0) ? 2 : 0));
     }
     rest.X_u = rest.Y_v = rest.Z_w = rest.K_p = rest.M_q = rest.N_r = Scalar(0);
     rest.X_uu = rest.Y_v_absv = rest.Z_w_absw = rest.K_p_absp = rest.M_q_absq = rest.N_r_absr =
@@ -522,7 +534,7 @@ class SwimmingModel {
   // n_I a_J - n_K a_L with the products of a held velocity dropped (a_j = M_jj n_j is zero
   // exactly when n_j is held). Only called when at least one product is present.
   template <int I, int J, int K, int L>
-  static Scalar kernel_diff(const Scalar* n, const Scalar* a) {
+  [[gnu::always_inline]] static inline Scalar kernel_diff(const Scalar* n, const Scalar* a) {
     if constexpr (both(I, J) && both(K, L))
       return n[I] * a[J] - n[K] * a[L];
     else if constexpr (both(I, J))
@@ -537,7 +549,7 @@ class SwimmingModel {
   // Row k of C(nu) nu = [w x a1 ; v x a1 + w x a2], a = M nu (diagonal M), pruned; a row with
   // no term left is the constant 0, folded away where it is subtracted.
   template <int K>
-  static Scalar kernel_coriolis(const Scalar* n, const Scalar* a) {
+  [[gnu::always_inline]] static inline Scalar kernel_coriolis(const Scalar* n, const Scalar* a) {
     if constexpr (K < 3) {
       constexpr int i1 = K == 0 ? 4 : K == 1 ? 5 : 3, j1 = K == 0 ? 2 : K == 1 ? 0 : 1;
       constexpr int i2 = K == 0 ? 5 : K == 1 ? 3 : 4, j2 = K == 0 ? 1 : K == 1 ? 2 : 0;
@@ -561,22 +573,18 @@ class SwimmingModel {
         return Scalar(0);
     }
   }
-  // Damping row k of the direct form, the zero coefficients skipped (a predictable branch,
-  // off the data path).
-  Scalar kernel_direct_damping(int k, const Scalar& v) const {
+  // Damping row k of the direct form, c_lin v + c_quad v|v|, as the general path evaluates it
+  // (a zero coefficient adds an exact zero): branch-free, two products off the data path.
+  [[gnu::always_inline]] inline Scalar kernel_direct_damping(int k, const Scalar& v) const {
     using std::abs;
-    switch (damp_code_[k]) {
-      case 1: return damp_lin_[k] * v;
-      case 2: return damp_quad_[k] * v * abs(v);
-      case 3: return damp_lin_[k] * v + damp_quad_[k] * v * abs(v);
-      default: return Scalar(0);
-    }
+    return damp_lin_[k] * v + damp_quad_[k] * v * abs(v);
   }
 
   template <int... I>
-  void kernel_rows(const Scalar* n, const Scalar* a, const Vector6<Scalar>& nu,
-                   const velocity_vector& tau_a, velocity_vector& rhs,
-                   std::integer_sequence<int, I...>) const {
+  [[gnu::always_inline]] inline void kernel_rows(const Scalar* n, const Scalar* a,
+                                                 const Vector6<Scalar>& nu,
+                                                 const velocity_vector& tau_a, velocity_vector& rhs,
+                                                 std::integer_sequence<int, I...>) const {
     if (direct_damping_) {
       ((rhs(I) =
             tau_a(I) - kernel_coriolis<idx(I)>(n, a) - kernel_direct_damping(idx(I), n[idx(I)])),
@@ -593,11 +601,10 @@ class SwimmingModel {
                                                      const Matrix3<Scalar>& R,
                                                      const velocity_vector& tau_a,
                                                      state_type& dxdt) const {
-    Scalar n[6], a[6];
-    for (int i = 0; i < velocity_size; ++i) {
-      n[idx(i)] = x(pose_size + i);
-      a[idx(i)] = mass_diag_[idx(i)] * n[idx(i)];
-    }
+    (void)x;
+    const Scalar* n = nu.data();  // the active velocities (the held ones are never read)
+    Scalar a[6];
+    for (int i = 0; i < velocity_size; ++i) a[idx(i)] = mass_diag_[idx(i)] * n[idx(i)];
     velocity_vector rhs;
     kernel_rows(n, a, nu, tau_a, rhs, std::make_integer_sequence<int, velocity_size>{});
     if (has_restoring_) {
@@ -610,7 +617,8 @@ class SwimmingModel {
   // Global velocity component k (x, y, z) = sum over the active linear velocities j of
   // R(k, j) nu_j; all three active: Eigen's product, as on the general path.
   template <int K>
-  static Scalar kernel_position_rate(const Vector6<Scalar>& nu, const Matrix3<Scalar>& R) {
+  [[gnu::always_inline]] static inline Scalar kernel_position_rate(const Vector6<Scalar>& nu,
+                                                                   const Matrix3<Scalar>& R) {
     if constexpr (active(0) && active(1) && active(2)) {
       return (R * nu.template head<3>())(K);
     } else if constexpr (active(0) && active(1)) {
@@ -630,14 +638,18 @@ class SwimmingModel {
     }
   }
   template <int... I>
-  static void kernel_pose_rates(const Vector6<Scalar>& nu, const Matrix3<Scalar>& R,
-                                const Matrix3<Scalar>& T, state_type& dxdt,
-                                std::integer_sequence<int, I...>) {
+  [[gnu::always_inline]] static inline void kernel_pose_rates(const Vector6<Scalar>& nu,
+                                                              const Matrix3<Scalar>& R,
+                                                              const Matrix3<Scalar>& T,
+                                                              state_type& dxdt,
+                                                              std::integer_sequence<int, I...>) {
     (kernel_pose_rate<pose_index[static_cast<std::size_t>(I)]>(nu, R, T, dxdt(I)), ...);
   }
   template <int K>
-  static void kernel_pose_rate(const Vector6<Scalar>& nu, const Matrix3<Scalar>& R,
-                               const Matrix3<Scalar>& T, Scalar& out) {
+  [[gnu::always_inline]] static inline void kernel_pose_rate(const Vector6<Scalar>& nu,
+                                                             const Matrix3<Scalar>& R,
+                                                             const Matrix3<Scalar>& T,
+                                                             Scalar& out) {
     if constexpr (K < 3) {
       out = kernel_position_rate<K>(nu, R);
     } else if constexpr (has_theta && (has_phi || has_psi)) {
@@ -717,14 +729,20 @@ class SwimmingModel {
     } else if constexpr (!has_phi && !has_theta && !has_psi) {
       return Matrix3<Scalar>::Identity();
     } else if constexpr (has_psi && !has_phi && !has_theta) {
-      const Scalar c = cos(a(2)), s = sin(a(2)), z(0), o(1);
-      Matrix3<Scalar> R;
-      R << c, -s, z, s, c, z, z, z, o;
+      const Scalar c = cos(a(2)), s = sin(a(2));
+      Matrix3<Scalar> R = Matrix3<Scalar>::Identity();
+      R(0, 0) = c;
+      R(0, 1) = -s;
+      R(1, 0) = s;
+      R(1, 1) = c;
       return R;
     } else if constexpr (has_theta && !has_phi && !has_psi) {
-      const Scalar c = cos(a(1)), s = sin(a(1)), z(0), o(1);
-      Matrix3<Scalar> R;
-      R << c, z, s, z, o, z, -s, z, c;
+      const Scalar c = cos(a(1)), s = sin(a(1));
+      Matrix3<Scalar> R = Matrix3<Scalar>::Identity();
+      R(0, 0) = c;
+      R(0, 2) = s;
+      R(2, 0) = -s;
+      R(2, 2) = c;
       return R;
     } else {
       return rotation_zyx<Scalar>(a(0), a(1), a(2));
@@ -742,7 +760,6 @@ class SwimmingModel {
   bool kernel_structure_ = false;  // diagonal active mass columns (floating-point scalars only)
   bool kernel_ = false;            // kernel_structure_ and no current: derivative() uses the kernel
   bool direct_damping_ = false;    // damping holds only the direct terms (lin, quadratic |.|)
-  unsigned char damp_code_[6] = {};  // per row: bit 0 linear term non-zero, bit 1 quadratic
   Scalar damp_lin_[6] = {}, damp_quad_[6] = {};  // X_u..N_r and X_uu..N_r|r|
   Scalar mass_diag_[6] = {};                     // M(k, k), M = M_RB + M_A
   Scalar minv_diag_[velocity_size] = {};         // 1 / M_aa(i, i)
