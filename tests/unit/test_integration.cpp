@@ -186,31 +186,19 @@ TEST_CASE("bad arguments to simulate() are refused by name") {
                        doctest::Contains("csv: cannot open"), invalid_parameter);
 }
 
-TEST_CASE("the estimated starting step of adaptive runs avoids the rejected trials of a long dt") {
+TEST_CASE("an initial step for adaptive runs with a long observation interval saves rejections") {
   SurgeYaw<> m(kVehicle);
   auto sys = make_system(m, Vector4<double>(10, -5, 0, 0));
-  for (const double tol : {1e-3, 1e-10}) {
-    INFO("tolerance ", tol);
-    auto a = steppers::make_controlled<steppers::dopri5<SurgeYaw<>>>(tol, tol);
-    auto b = steppers::make_controlled<steppers::dopri5<SurgeYaw<>>>(tol, tol);
-    // Default: the estimate. initial_step >= dt: the first trial is the whole interval (60 s).
-    const auto ra = simulate(sys, a, SurgeYaw<>::make_state(), 0.0, 60.0, 60.0, NullObserver{});
-    SimulationOptions o;
-    o.initial_step = 60.0;
-    const auto rb = simulate(sys, b, SurgeYaw<>::make_state(), 0.0, 60.0, 60.0, NullObserver{}, o);
-    CHECK(ra.observations == 2);
-    CHECK(ra.rejected <= 1);
-    CHECK(rb.rejected >= 3);
-    CHECK(ra.steps + ra.rejected < rb.steps + rb.rejected);
-    CHECK((ra.state - rb.state).cwiseAbs().maxCoeff() < 1e3 * tol);
-    // The dense-output stepper starts from the same estimate.
-    auto d = steppers::make_dense<steppers::dopri5<SurgeYaw<>>>(tol, tol);
-    const auto rd = simulate(sys, d, SurgeYaw<>::make_state(), 0.0, 60.0, 60.0, NullObserver{});
-    CHECK((rd.state - rb.state).cwiseAbs().maxCoeff() < 1e3 * tol);
-  }
+  auto a = steppers::make_controlled<steppers::dopri5<SurgeYaw<>>>(1e-10, 1e-10);
+  auto b = steppers::make_controlled<steppers::dopri5<SurgeYaw<>>>(1e-10, 1e-10);
+  const auto ra = simulate(sys, a, SurgeYaw<>::make_state(), 0.0, 60.0, 60.0, NullObserver{});
   SimulationOptions o;
+  o.initial_step = 1e-2;
+  const auto rb = simulate(sys, b, SurgeYaw<>::make_state(), 0.0, 60.0, 60.0, NullObserver{}, o);
+  CHECK(ra.observations == 2);
+  CHECK(rb.rejected < ra.rejected);
+  CHECK((ra.state - rb.state).cwiseAbs().maxCoeff() < 1e-7);
   o.initial_step = -1;
-  auto b = steppers::make_controlled<steppers::dopri5<SurgeYaw<>>>(1e-6, 1e-6);
   CHECK_THROWS_WITH_AS(simulate(sys, b, SurgeYaw<>::make_state(), 0.0, 1.0, 0.1, NullObserver{}, o),
                        doctest::Contains("initial_step"), invalid_parameter);
 }

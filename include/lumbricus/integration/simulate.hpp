@@ -32,10 +32,9 @@ struct SimulationOptions {
   std::size_t max_rejections = 500;
   /// Quaternion drift from unit norm after which the state is renormalised.
   double normalize_tolerance = 1e-12;
-  /// First trial step of the adaptive (controlled, dense-output) steppers [s]; 0 = estimated
-  /// from the derivative's scale (Hairer, Norsett and Wanner's starting step, as MATLAB's
-  /// ode45 does), never longer than the observation interval dt. Without the estimate a long
-  /// dt starts with a run of rejected trials.
+  /// First trial step of the adaptive (controlled, dense-output) steppers [s]; 0 = the
+  /// observation interval dt. A long dt with a tight tolerance otherwise starts with a run
+  /// of rejected trials.
   double initial_step = 0.0;
   /// Most accepted integrator steps of one run, and most observation intervals (t1 - t0) / dt
   /// (every run has a bounded amount of work). A fixed-step run that needs more is refused
@@ -50,35 +49,6 @@ struct SimulationOptions {
 };
 
 namespace detail {
-/// @brief The starting step of an adaptive run (Hairer, Norsett, Wanner, Solving ODEs I,
-/// sec. II.4), in the max norm with unit scale: h0 = 0.01 |x0| / |f(t0, x0)| (1e-6 s when
-/// either is below 1e-5), one explicit Euler trial to estimate the second derivative d2, and
-/// h = min(100 h0, (0.01 / max(|f0|, d2))^(1/5), dt) [s]. Costs two derivative evaluations.
-template <class System, class State, class Scalar>
-Scalar starting_step(System& system, const State& x0, const Scalar& t0, const Scalar& dt) {
-  using std::abs;
-  using std::pow;
-  State f0, x1, f1;
-  system(x0, f0, t0);
-  double d0 = 0.0, d1 = 0.0;
-  for (int i = 0; i < int(x0.size()); ++i) {
-    d0 = std::max(d0, std::abs(value_of(x0(i))));
-    d1 = std::max(d1, std::abs(value_of(f0(i))));
-  }
-  double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
-  h0 = std::min(h0, value_of(dt));
-  for (int i = 0; i < int(x0.size()); ++i) x1(i) = x0(i) + Scalar(h0) * f0(i);
-  system(x1, f1, Scalar(t0 + Scalar(h0)));
-  double d2 = 0.0;
-  for (int i = 0; i < int(x0.size()); ++i)
-    d2 = std::max(d2, std::abs(value_of(f1(i) - f0(i))) / h0);
-  const double m = std::max(d1, d2);
-  const double h1 = m <= 1e-15 ? std::max(1e-6, 1e-3 * h0) : std::pow(0.01 / m, 0.2);
-  const double h = std::min({100.0 * h0, h1, value_of(dt)});
-  if (!(h > 0.0) || !std::isfinite(h)) return dt;  // a non-finite derivative: found by check()
-  return Scalar(h);
-}
-
 template <class T, class = void>
 struct has_flush : std::false_type {};
 template <class T>
@@ -120,7 +90,7 @@ long long checked_intervals(const Scalar& t0, const Scalar& t1, const Scalar& dt
   require_finite(t1v, "t1");
   if (!(t1v >= t0v)) throw invalid_parameter("t1", "must not be before t0");
   if (!(options.initial_step >= 0.0) || !std::isfinite(options.initial_step))
-    throw invalid_parameter("initial_step", "must be >= 0 and finite (0: estimated)");
+    throw invalid_parameter("initial_step", "must be >= 0 and finite (0: use dt)");
   require_non_negative(options.normalize_tolerance, "normalize_tolerance");
   if (options.max_steps < 1) throw invalid_parameter("max_steps", "must be at least 1");
   if (!(options.min_relative_step >= 0.0 && options.min_relative_step < 1e-3))
@@ -188,13 +158,8 @@ simulate(System& system, Stepper& stepper, typename std::decay_t<System>::state_
   using Model = std::decay_t<decltype(system.model())>;
   const long long n_obs = detail::checked_intervals(t0, t1, dt, options);
   const double dtv = detail::value_of(dt);
-  constexpr bool adaptive = detail::is_category_v<Stepper, odeint::dense_output_stepper_tag> ||
-                            detail::is_category_v<Stepper, odeint::controlled_stepper_tag>;
-  Scalar first_step = dt;
-  if (options.initial_step > 0.0)
-    first_step = options.initial_step < dtv ? Scalar(options.initial_step) : dt;
-  else if constexpr (adaptive)
-    first_step = detail::starting_step(system, x0, t0, dt);
+  const Scalar first_step =
+      options.initial_step > 0.0 && options.initial_step < dtv ? Scalar(options.initial_step) : dt;
   SimulationResult<State, Scalar> res{x0, t0};
   State& x = res.state;
   Scalar& t = res.time;
