@@ -25,6 +25,28 @@ double surge_exact(double F, double t) {
 }
 }  // namespace
 
+namespace {
+// Whether make_system binds a model given as M (an lvalue or an rvalue), with and without a load.
+template <class M>
+concept binds_model = requires(M&& m) {
+  make_system(std::forward<M>(m), Vector4<double>());
+};
+template <class M>
+concept binds_model_with_load = requires(M&& m) {
+  make_system(std::forward<M>(m), Vector4<double>(), Vector6<double>());
+};
+}  // namespace
+
+TEST_CASE("make_system binds a model variable and refuses a temporary (it would dangle)") {
+  static_assert(binds_model<const Surge<>&> && binds_model<Surge<>&>);
+  static_assert(!binds_model<Surge<>> && !binds_model<const Surge<>>);
+  static_assert(binds_model_with_load<const Surge<>&>);
+  static_assert(!binds_model_with_load<Surge<>>);
+  const Surge<> m(presets::fang2021());
+  auto sys = make_system(m, Vector4<double>(1, 1, 0, 0));
+  CHECK(&sys.model() == &m);  // held by reference: the variable, not a copy
+}
+
 TEST_CASE("rk4's global error falls 16x when the step halves") {
   Surge<> m(kVehicle);
   auto sys = make_system(m, Vector4<double>(2.5, 2.5, 0, 0));

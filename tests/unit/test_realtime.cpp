@@ -170,6 +170,32 @@ TEST_CASE("RealtimeLoop accepts euler and a plain dopri5, rejects a bad tick") {
   CHECK_THROWS_AS(RealtimeLoop<SixDof<>>(m, SixDof<>::make_state(), 0.0, bad), invalid_parameter);
 }
 
+TEST_CASE("RealtimeLoop: a bad start state is a bad argument, invalid_parameter naming x0") {
+  SurgeYaw<> m(presets::fang2021());
+  SurgeYaw<>::state_type bad = SurgeYaw<>::make_state();
+  bad(1) = std::nan("");
+  try {
+    RealtimeLoop<SurgeYaw<>> loop(m, bad);
+    FAIL("a non-finite start state was accepted");
+  } catch (const invalid_parameter& e) {
+    CHECK(e.parameter() == "x0");
+    CHECK(std::string(e.what()).find("non-finite state") != std::string::npos);
+  }
+  // The model is held by reference: a variable is taken, a temporary (it would dangle) refused.
+  static_assert(std::is_constructible_v<RealtimeLoop<SurgeYaw<>>, const SurgeYaw<>&>);
+  static_assert(std::is_constructible_v<RealtimeLoop<SurgeYaw<>>, SurgeYaw<>&>);
+  static_assert(!std::is_constructible_v<RealtimeLoop<SurgeYaw<>>, SurgeYaw<>&&>);
+  static_assert(!std::is_constructible_v<RealtimeLoop<SurgeYaw<>>, const SurgeYaw<>&&,
+                                         const SurgeYaw<>::state_type&>);
+  RealtimeLoop<SurgeYaw<>> loop(m);
+  CHECK(&loop.model() == &m);
+  loop.run(3, [](double, const SurgeYaw<>::state_type&) { return Vector4<double>(1, 1, 0, 0); });
+  const SurgeYaw<>::state_type before = loop.state();
+  CHECK_THROWS_AS(loop.reset(bad, 0.0), invalid_parameter);
+  CHECK(loop.state() == before);  // refused before anything changed
+  CHECK(loop.ticks() == 3);
+}
+
 TEST_CASE("RealtimeLoop: a failing state check throws simulation_error") {
   SurgeYaw<> m(presets::fang2021());
   RealtimeLoop<SurgeYaw<>> loop(m);

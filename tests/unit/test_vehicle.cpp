@@ -2,6 +2,7 @@
 // thrusters, validation, and the fang2021 preset.
 #include <doctest/doctest.h>
 
+#include <lumbricus/models.hpp>
 #include <lumbricus/presets/fang2021.hpp>
 #include <lumbricus/vehicle.hpp>
 #include <random>
@@ -518,4 +519,68 @@ TEST_CASE("the SPD check's smallest eigenvalue (Jacobi) against a known spectrum
   CHECK(spd(S, false).find("M: must be symmetric positive definite") != std::string::npos);
   S(2, 2) = -1.0;
   CHECK(spd(S, true).find("semi-definite (smallest eigenvalue -1") != std::string::npos);
+}
+
+TEST_CASE("with_rigid_body: a new M_RB in M, the restoring forces at the new centre of gravity") {
+  const auto v = presets::fang2021<double>();
+  const Vector3<double> rg(0.0, 0.0, 0.03);
+  const auto rb = RigidBody<double>::principal(2.0 * v.rigid_body().mass(), 0.01, 0.2, 0.2, rg);
+  const auto heavy = v.with_rigid_body(rb);
+  CHECK(heavy.rigid_body().mass() == 2.0 * v.rigid_body().mass());
+  CHECK((heavy.mass_matrix() - (rb.mass_matrix() + v.added_mass().matrix())).norm() < 1e-12);
+  CHECK(heavy.restoring().r_g == rg);  // one centre of gravity: moved with the rigid body
+  CHECK(heavy.restoring().weight == v.restoring().weight);  // kept, as documented
+  CHECK(heavy.damping().X_uu == v.damping().X_uu);
+  // The original is an unchanged value.
+  CHECK((v.mass_matrix() - (v.rigid_body().mass_matrix() + v.added_mass().matrix())).norm() <
+        1e-12);
+}
+
+TEST_CASE("kinetic energy 1/2 nu^T (M_RB + M_A) nu: closed forms, symmetry, positivity [J]") {
+  const auto v = presets::fang2021<double>();
+  const double m = v.rigid_body().mass();
+  // Pure surge: T = (m + lambda11) u^2 / 2; pure yaw: (I_z + lambda66) r^2 / 2.
+  Vector6<double> nu = Vector6<double>::Zero();
+  nu(0) = 0.4;
+  CHECK(v.kinetic_energy(nu) ==
+        Approx(0.5 * (m + v.added_mass().lambda(1, 1)) * 0.16).epsilon(1e-14));
+  nu.setZero();
+  nu(5) = 0.3;
+  CHECK(v.kinetic_energy(nu) ==
+        Approx(0.5 * (v.rigid_body().mass_matrix()(5, 5) + v.added_mass().lambda(6, 6)) * 0.09)
+            .epsilon(1e-14));
+  std::mt19937 g(17);
+  for (int k = 0; k < 20; ++k) {
+    const Vector6<double> n = random_vector(g);
+    const double T = v.kinetic_energy(n);
+    CHECK(T > 0.0);
+    CHECK(v.kinetic_energy(-n) == Approx(T).epsilon(1e-14));
+    CHECK(v.kinetic_energy(2.0 * n) == Approx(4.0 * T).epsilon(1e-14));  // quadratic
+  }
+  CHECK(v.kinetic_energy(Vector6<double>::Zero()) == 0.0);
+  // Without damping, restoring and thrust the six-DOF model conserves it: the Coriolis loads
+  // do no work, dT/dt = nu^T M nu_dot = 0 at any state.
+  const SixDof<> free(v.with_damping(Damping<double>{}).with_restoring(Restoring<double>{}));
+  for (int k = 0; k < 5; ++k) {
+    const Vector6<double> eta = 0.3 * random_vector(g), n = random_vector(g);
+    SixDof<>::state_type x = SixDof<>::make_state(eta, n), dx;
+    free.derivative_tau(x, Vector6<double>::Zero(), dx);
+    const Vector6<double> nu_dot = SixDof<>::velocity(dx);
+    CHECK(std::abs(n.dot(v.mass_matrix() * nu_dot)) < 1e-10 * (1.0 + v.kinetic_energy(n)));
+  }
+}
+
+TEST_CASE("AddedMass::lambda counts from 1 (paper notation), matrix() from 0") {
+  Matrix6<double> A = Matrix6<double>::Identity();
+  A(1, 5) = A(5, 1) = 0.25;  // lambda26 = lambda62
+  A(0, 0) = 3.0;             // lambda11
+  const AddedMass<double> ma(A);
+  CHECK(ma.lambda(1, 1) == 3.0);
+  CHECK(ma.lambda(2, 6) == 0.25);
+  CHECK(ma.lambda(6, 2) == 0.25);
+  for (int i = 1; i <= 6; ++i)
+    for (int j = 1; j <= 6; ++j) CHECK(ma.lambda(i, j) == ma.matrix()(i - 1, j - 1));
+  CHECK(error_of([&] { (void)ma.lambda(0, 0); }).find("lambda index: must be in 1..6") == 0);
+  CHECK(error_of([&] { (void)ma.lambda(1, 7); }).find("matrix() counts from 0") !=
+        std::string::npos);
 }

@@ -234,7 +234,8 @@ class RealtimeLoop {
   /// @param x0 initial state, @param t0 initial time [s]
   /// @param options tick, pacing, measurement; @param stepper the stepper (its state persists
   /// across ticks and runs); @param load the external load policy, callable (t, x) -> Vector6
-  /// @throws invalid_parameter if the tick is not positive and finite, or x0 fails check()
+  /// @throws invalid_parameter naming "tick" or "sample_period" for a bad option, or "x0" when
+  /// the start state fails Model::check() (non-finite, singular attitude), with check()'s message
   explicit RealtimeLoop(const Model& model, const state_type& x0 = Model::make_state(),
                         scalar_type t0 = scalar_type(0), const RealtimeOptions& options = {},
                         Stepper stepper = Stepper{}, Load load = Load{})
@@ -249,9 +250,22 @@ class RealtimeLoop {
     reset(x0, t0);
   }
 
+  /// @brief Refused: the loop holds the model by reference, and a temporary model would be
+  /// destroyed at the end of the declaration (a dangling reference). Keep the model in a
+  /// variable that outlives the loop.
+  explicit RealtimeLoop(const Model&& model, const state_type& x0 = Model::make_state(),
+                        scalar_type t0 = scalar_type(0), const RealtimeOptions& options = {},
+                        Stepper stepper = Stepper{}, Load load = Load{}) = delete;
+
   /// @brief Restarts at (x0, t0): tick and overrun counters and statistics are cleared.
+  /// @throws invalid_parameter naming "x0" when x0 fails Model::check() (a bad argument, not a
+  /// failed simulation: nothing has run), with check()'s message
   void reset(const state_type& x0, scalar_type t0 = scalar_type(0)) {
-    Model::check(x0, detail::value_of(t0));
+    try {
+      Model::check(x0, detail::value_of(t0));
+    } catch (const simulation_error& e) {
+      throw invalid_parameter("x0", e.what());
+    }
     x_ = x0;
     t0_ = t0;
     t_ = t0;

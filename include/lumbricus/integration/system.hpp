@@ -184,6 +184,12 @@ auto make_system(const Model& model, In&& input) {
   return System<Model, decltype(in)>(model, std::move(in));
 }
 
+/// @brief Refused: the system holds the model by reference, and a temporary model would be
+/// destroyed at the end of the full expression (a dangling reference). Keep the model in a
+/// variable that outlives the system.
+template <class Model, class In>
+auto make_system(const Model&& model, In&& input) = delete;
+
 /// @brief Binds a model to an input and an external body-frame load tau_ext: a constant
 /// Vector6 [N, N m] or a callable (t, x) -> Vector6 (disturbance, tether, contact).
 template <class Model, class In, class L>
@@ -201,5 +207,9 @@ auto make_system(const Model& model, In&& input, L&& load) {
     return System<Model, decltype(in), D>(model, std::move(in), std::forward<L>(load));
   }
 }
+
+/// @brief Refused: a temporary model would dangle (see make_system(const Model&&, In&&)).
+template <class Model, class In, class L>
+auto make_system(const Model&& model, In&& input, L&& load) = delete;
 
 }  // namespace lumbricus

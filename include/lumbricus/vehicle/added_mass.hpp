@@ -114,13 +114,21 @@ class AddedMass {
         c.k_prime * I;
     return diagonal(l);
   }
-  /// @brief lambda_ij with the paper's 1-based indices (1..3 translations, 4..6 rotations).
+  /// @brief lambda_ij in the paper's notation, COUNTING FROM 1: i, j in 1..6 (1..3 surge, sway,
+  /// heave; 4..6 roll, pitch, yaw), so lambda(1, 1) is lambda11 = -X_udot and lambda(2, 6) is
+  /// lambda26 = -Y_rdot [kg, kg m, kg m^2].
+  /// @warning 1-based, unlike matrix(), which is an Eigen matrix counted from 0:
+  /// lambda(i, j) == matrix()(i - 1, j - 1).
+  /// @throws invalid_parameter("lambda index") for an index outside 1..6 (0 included)
   [[nodiscard]] const Scalar& lambda(int i, int j) const {
     if (i < 1 || i > 6 || j < 1 || j > 6)
-      throw invalid_parameter("lambda index", "must be in 1..6");
+      throw invalid_parameter("lambda index",
+                              "must be in 1..6 (the paper's lambda11..lambda66 count from 1; "
+                              "matrix() counts from 0)");
     return M_(i - 1, j - 1);
   }
-  /// @brief M_A [kg, kg m, kg m^2].
+  /// @brief M_A [kg, kg m, kg m^2], an Eigen matrix indexed from 0: matrix()(0, 0) is
+  /// lambda11 (see lambda()).
   [[nodiscard]] const Matrix6<Scalar>& matrix() const { return M_; }
   /// @brief Added-mass Coriolis-centripetal matrix C_A(nu_r).
   [[nodiscard]] Matrix6<Scalar> coriolis(const Vector6<Scalar>& nu_r) const {

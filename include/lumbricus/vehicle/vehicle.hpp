@@ -81,6 +81,22 @@ class Vehicle {
   [[nodiscard]] Vehicle with_restoring(const Restoring<Scalar>& g) const {
     return Vehicle(rb_, ma_, d_, g, t_);
   }
+  /// @brief A copy with other rigid-body mass properties. The restoring forces act at the new
+  /// rigid body's centre of gravity r_g (one centre of gravity); their weight and buoyancy are
+  /// kept (set them with with_restoring when the mass changes them).
+  [[nodiscard]] Vehicle with_rigid_body(const RigidBody<Scalar>& rb) const {
+    Restoring<Scalar> g = g_;
+    g.r_g.setZero();  // taken from rb by the constructor
+    return Vehicle(rb, ma_, d_, g, t_);
+  }
+
+  /// @brief Kinetic energy of the body and the fluid it entrains, T = 1/2 nu^T M nu [J], with
+  /// M = M_RB + M_A (mass_matrix()) and nu = [u v w p q r] the body-frame velocity [m/s, rad/s]
+  /// relative to the water (in still water, the model's velocity). Never negative (M is
+  /// positive definite); without damping and forces it is conserved.
+  [[nodiscard]] Scalar kinetic_energy(const Vector6<Scalar>& nu) const {
+    return Scalar(0.5) * nu.dot(M_ * nu);
+  }
 
   /// @brief The same vehicle in another scalar type (float, an autodiff scalar).
   template <class Other>
