@@ -27,17 +27,21 @@ int main(int argc, char** argv) {
   }
   const double deg = std::numbers::pi / 180.0;
   try {
-    closed_loop::Options hold;
-    hold.model = "six-dof-quat";
-    hold.duration = 600.0;
-    hold.speed = 0.3;
+    // Both runs: the quaternion six-DOF robot at 0.3 m/s for 600 s in the 0.1 m/s cross
+    // current, with sensor noise (seed 2026) and the lagged, saturated thrust.
+    closed_loop::Options common;
+    common.model = "six-dof-quat";
+    common.duration = 600.0;
+    common.speed = 0.3;
+    common.current = {0.0, 0.1, 0.0};
+    common.seed = 2026;
+    common.actuators = "lag";
+    common.time_constant = 0.1;
+    common.max_thrust = 10.0;
+
+    closed_loop::Options hold = common;
     hold.heading = 45.0 * deg;
     hold.depth = 1.5;
-    hold.current = {0.0, 0.1, 0.0};
-    hold.seed = 2026;
-    hold.actuators = "lag";
-    hold.time_constant = 0.1;
-    hold.max_thrust = 10.0;
     const auto r = closed_loop::run(hold);
     double se_psi = 0, se_z = 0, max_psi = 0, max_z = 0, max_f = 0;
     std::size_t n = 0;
@@ -60,15 +64,7 @@ int main(int argc, char** argv) {
               << " m (t > 300 s)\n"
               << "  largest delivered thrust " << max_f << " N (limit 10 N)\n";
 
-    closed_loop::Options sq;
-    sq.model = "six-dof-quat";
-    sq.duration = 600.0;
-    sq.speed = 0.3;
-    sq.current = {0.0, 0.1, 0.0};
-    sq.seed = 2026;
-    sq.actuators = "lag";
-    sq.time_constant = 0.1;
-    sq.max_thrust = 10.0;
+    closed_loop::Options sq = common;
     sq.guidance.law = lumbricus::control::GuidanceLaw::ilos;
     sq.guidance.lookahead = 5.0;
     sq.waypoints = {{20, 0, 1}, {20, 20, 2}, {0, 20, 2}, {0, 0, 1}};

@@ -52,7 +52,8 @@ void check_channels(const Eigen::Matrix<double, 6, Eigen::Dynamic>& B,
 
 template <class Base>
 Result run_ideal(const Options& o) {
-  const Vehicle<double, 4> v = run_detail::vehicle_of(o, run_detail::channels_of<Base>());
+  const Vehicle<double, 4> v =
+      run_detail::vehicle_of(o, lumbricus::control::autopilot_channels<Base>());
   const double F = o.max_thrust > 0 ? o.max_thrust : 10.0;
   const run_detail::ThrustLimits limits{Vector4<double>::Constant(-F),
                                         Vector4<double>::Constant(F)};

@@ -13,7 +13,8 @@ using namespace lumbricus;
 template <class Base>
 Result run_kind(const Options& o) {
   using D = presets::Fang2021ActuatorData;
-  const Vehicle<double, 4> v = run_detail::vehicle_of(o, run_detail::channels_of<Base>());
+  const Vehicle<double, 4> v =
+      run_detail::vehicle_of(o, lumbricus::control::autopilot_channels<Base>());
   const double T = o.time_constant > 0 ? o.time_constant : D::time_constant;
   const Base swimming(v, run_detail::current_of(o));
   if (o.actuators == "lag") {

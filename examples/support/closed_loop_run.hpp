@@ -87,13 +87,6 @@ Result simulate_loop(const Plant& plant, Loop& loop, Controller& controller, con
   return res;
 }
 
-/// The autopilot channels a model runs (every DOF it can control).
-template <class Base>
-lumbricus::control::AutopilotChannels channels_of() {
-  using lumbricus::Dof;
-  return {true, Base::dofs::has(Dof::r), Base::dofs::has(Dof::w), Base::dofs::has(Dof::q)};
-}
-
 /// One run: the autopilots placed on `Base` (the vehicle in still water), allocating within
 /// `limits` to the vehicle's thrusters, closing the loop around `plant` (Base in the current,
 /// with or without actuator dynamics) through `to_command`.
@@ -109,37 +102,22 @@ Result run_model(const Options& o, const lumbricus::Vehicle<double, 4>& vehicle,
   if (!o.waypoints.empty() && !yaw)
     throw invalid_parameter("model", "a mission needs a model with yaw (not " + o.model + ")");
   Result res;
-  res.channels = channels_of<Base>();
+  res.channels = ctl::autopilot_channels<Base>();
   ctl::Setpoint sp;
   sp.speed = o.speed.value_or(0.0);
   sp.heading = o.heading.value_or(0.0);
   sp.depth = o.depth.value_or(0.0);
-  // The allocation weighs the loads the autopilots command (X, Z, M, N); sway and roll are
-  // left free (a thruster that turns the vehicle may push it sideways).
-  Vector6<double> weights;
-  weights << 1, 0, 1, 0, 1, 1;
-  const ctl::ThrustAllocator<double, 4> alloc(vehicle.thrusters(), limits.lower, limits.upper,
-                                              weights);
-  // The plants at the cruise speed: the trim of the surge thrust that balances the drag there,
-  // in still water (the autopilots act on the velocity relative to the water).
-  Vector6<double> nu_d = Vector6<double>::Zero(), tau_d = Vector6<double>::Zero();
-  nu_d(0) = sp.speed;
-  tau_d(0) = vehicle.damping().force(nu_d)(0);
-  const auto tr = analysis::trim(still, Vector4<double>(alloc.pseudo_inverse() * tau_d));
-  if (!tr.converged())
-    throw invalid_parameter("speed", "no steady state at this speed: " + tr.message);
-  ctl::AutopilotConfig cfg;
-  cfg.channels = res.channels;
-  // The autopilots' symmetric limit: what every thruster delivers both ways.
-  cfg.max_thrust = std::min(limits.upper.minCoeff(), -limits.lower.maxCoeff());
+  // The allocator and the autopilots placed at the cruise speed, on the vehicle in still water
+  // (the autopilots act on the velocity relative to the water).
+  ctl::AutopilotConfig design;
   if (!o.waypoints.empty()) {
     // Under guidance the heading set-point is already smooth except at a waypoint switch:
     // a faster heading reference adds less lag inside the LOS loop.
-    cfg.heading_reference.omega = 1.0;
-    cfg.heading_reference.max_velocity = 15.0 * std::numbers::pi / 180.0;
-    cfg.heading_reference.max_acceleration = 10.0 * std::numbers::pi / 180.0;
+    design.heading_reference.omega = 1.0;
+    design.heading_reference.max_velocity = 15.0 * std::numbers::pi / 180.0;
+    design.heading_reference.max_acceleration = 10.0 * std::numbers::pi / 180.0;
   }
-  const ctl::Autopilot ap(cfg, ctl::autopilot_plants(still, tr.jacobian), vehicle.damping(), alloc);
+  const auto [alloc, ap] = ctl::make_autopilot(still, sp.speed, limits.lower, limits.upper, design);
   const ctl::Sensors sensors =
       o.seed ? ctl::Sensors(ctl::SensorSpec::typical(), *o.seed) : ctl::Sensors{};
   const double T = 1.0 / o.rate;

@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include <lumbricus/control/autopilot.hpp>
+#include <lumbricus/control/autopilot_setup.hpp>
 #include <lumbricus/integration/sampled.hpp>
 
 #include "common.hpp"
@@ -87,42 +88,23 @@ SimOut ModelImpl<M>::autopilot(const AutopilotArgs& a) const {
     for (const auto& [v, what] : {std::pair{a.speed, "speed"}, std::pair{a.heading, "heading"},
                                   std::pair{a.depth, "depth"}})
       if (v) detail::require_finite(*v, what);
-    const bool yaw = M::dofs::has(Dof::r), heave = M::dofs::has(Dof::w),
-               pitch = M::dofs::has(Dof::q);
+    const bool yaw = M::dofs::has(Dof::r), heave = M::dofs::has(Dof::w);
     if (a.heading && !yaw)
       throw invalid_parameter("heading", "the " + name() + " model has no yaw");
     if (a.depth && !heave)
       throw invalid_parameter("depth", "the " + name() + " model has no heave");
-    // As the autopilot tool (examples/support/closed_loop.cpp): every DOF the model can control
-    // is held at its start value unless commanded; the plants are placed at the cruise speed,
-    // on the trim (in still water) of the surge thrust that balances the drag there.
+    // As the autopilot tool: every DOF the model can control is held at its start value unless
+    // commanded, by the autopilots placed at the cruise speed on the vehicle in still water
+    // (control::make_autopilot, the tool's set-up: the two runs agree to the last digit).
     const M& m = model_;
-    const ModelImpl<M> still(m.vehicle(), Current<double>{});
-    const ctl::AutopilotChannels channels{true, yaw, heave, pitch};
+    const M still(m.vehicle());
     ctl::Setpoint sp;
     sp.speed = a.speed.value_or(0.0);
     sp.heading = a.heading.value_or(0.0);
     sp.depth = a.depth.value_or(0.0);
-    // The allocation weighs the loads the autopilots command (X, Z, M, N), as the tool's
-    // (examples/support/closed_loop_run.hpp), and the plants' trim is the tool's, operation for
-    // operation, so that the two runs agree to the last digit.
-    Vector6<double> weights;
-    weights << 1, 0, 1, 0, 1, 1;
-    const ctl::ThrustAllocator<double, 4> alloc(m.vehicle().thrusters(),
-                                                Eigen::Vector4d::Constant(-a.max_thrust),
-                                                Eigen::Vector4d::Constant(a.max_thrust), weights);
-    Vector6<double> nu_d = Vector6<double>::Zero(), tau_d = Vector6<double>::Zero();
-    nu_d(0) = sp.speed;
-    tau_d(0) = m.vehicle().damping().force(nu_d)(0);
-    const TrimOut tr =
-        still.trim(Eigen::Vector4d(alloc.pseudo_inverse() * tau_d), analysis::TrimOptions{});
-    if (tr.status != analysis::to_string(analysis::TrimStatus::converged))
-      throw invalid_parameter("speed", "no steady state at this speed: " + tr.message);
-    ctl::AutopilotConfig cfg;
-    cfg.channels = channels;
-    cfg.max_thrust = a.max_thrust;
-    const ctl::Autopilot ap(cfg, ctl::autopilot_plants(still.model(), tr.jacobian),
-                            m.vehicle().damping(), alloc);
+    const auto [alloc, ap] =
+        ctl::make_autopilot(still, sp.speed, Eigen::Vector4d::Constant(-a.max_thrust),
+                            Eigen::Vector4d::Constant(a.max_thrust));
     const ctl::Sensors sensors =
         a.seed ? ctl::Sensors(ctl::SensorSpec::typical(), *a.seed) : ctl::Sensors{};
     ctl::AutopilotLoop<M> loop(ap, alloc, sensors, 1.0 / a.rate, sp);

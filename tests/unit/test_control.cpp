@@ -447,6 +447,54 @@ TEST_CASE("ILOS removes the steady cross-track error in a current where LOS leav
   CHECK(std::abs(e_end[1]) < 0.01);
 }
 
+TEST_CASE("make_autopilot: every controllable channel, placed on the trim at the cruise speed") {
+  // The channels follow the DOFs: speed always, heading with r, depth with w, pitch with q.
+  constexpr auto ch_six = control::autopilot_channels<SixDof<>>();
+  static_assert(ch_six.speed && ch_six.heading && ch_six.depth && ch_six.pitch);
+  constexpr auto ch_vertical = control::autopilot_channels<Vertical<>>();
+  static_assert(ch_vertical.speed && !ch_vertical.heading && ch_vertical.depth &&
+                ch_vertical.pitch);
+  const Planar<> still(kVehicle);
+  control::AutopilotConfig design;
+  design.heading_reference.omega = 1.0;  // kept (the mission tool's faster heading reference)
+  design.channels = {false, false, true, true};  // replaced by the model's channels
+  const auto [alloc, ap] = control::make_autopilot(still, 0.3, Vector4<double>::Constant(-6.0),
+                                                   Vector4<double>::Constant(8.0), design);
+  const auto& cfg = ap.config();
+  CHECK((cfg.channels.speed && cfg.channels.heading && !cfg.channels.depth && !cfg.channels.pitch));
+  CHECK(cfg.max_thrust == 6.0);  // the symmetric limit: min(min upper, -max lower)
+  CHECK(cfg.heading_reference.omega == 1.0);
+  CHECK(alloc.lower() == Vector4<double>::Constant(-6.0));
+  CHECK(alloc.upper() == Vector4<double>::Constant(8.0));
+  // Placed at the trim of 0.3 m/s: the surge plant's damping is d = 2 X_uu U there.
+  CHECK(ap.plants().surge.damping ==
+        doctest::Approx(2 * kVehicle.damping().X_uu * 0.3).epsilon(1e-6));
+  // At the operating point (on speed, on heading) the autopilots command the drag there and
+  // nothing else: the speed feed-forward X_d(0.3) balances the damping.
+  control::Autopilot a = ap;
+  control::Measurement meas;
+  meas.nu(0) = 0.3;
+  a.reset(meas);
+  const Vector6<double> tau = a.update(meas, control::Setpoint{0.3, 0.0, 0.0, 0.0}, 0.1);
+  CHECK(tau(0) == doctest::Approx(kVehicle.damping().force(meas.nu)(0)).epsilon(1e-12));
+  CHECK(std::abs(tau(5)) < 1e-12);
+  // The allocator delivers that load exactly (within the limits).
+  const auto r = alloc.allocate(tau);
+  CHECK(!r.saturated);
+  CHECK((r.achieved - tau).norm() < 1e-12);
+  // Bad input names the parameter.
+  try {
+    (void)control::make_autopilot(still, std::nan(""), Vector4<double>::Constant(-6.0),
+                                  Vector4<double>::Constant(6.0));
+    FAIL("a non-finite speed was accepted");
+  } catch (const invalid_parameter& e) {
+    CHECK(e.parameter() == "speed");
+  }
+  CHECK_THROWS_AS((void)control::make_autopilot(still, 0.3, Vector4<double>::Constant(1.0),
+                                                Vector4<double>::Constant(6.0)),
+                  invalid_parameter);  // lower > 0
+}
+
 TEST_CASE("the closed-loop six-DOF quaternion tick never allocates") {
   using Model = SixDof<double, QuaternionAttitude>;
   const Model m(kVehicle, Current<double>{Vector3<double>(0.05, 0.05, 0.0)});
