@@ -12,7 +12,7 @@
 #include <type_traits>
 #include <utility>
 
-#include <lumbricus/analysis/steady_state.hpp>
+#include <lumbricus/analysis/trim.hpp>
 #include <lumbricus/integration.hpp>
 #include <lumbricus/models.hpp>
 

@@ -3,6 +3,8 @@
 
 #include <lumbricus/analysis.hpp>
 
+#include "trim_report.hpp"
+
 namespace swim {
 namespace {
 
@@ -13,7 +15,7 @@ std::vector<std::string> trim_lines(const Options& o) {
   const RunVehicle v = load_vehicle(o.vehicle);
   const Model model(v.body, current);
   const auto r = analysis::trim(model, thrust_load(v, o));
-  return analysis::format_trim(r);
+  return format_trim(r);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 #pragma once
 // The maneuver tool's --trim: the steady state of a model of the fang2021 robot, as printable
-// lines (lumbricus::analysis::trim and format_trim), compiled once in trim.cpp. Not part of the
-// library.
+// lines (lumbricus::analysis::trim and format_trim of trim_report.hpp), compiled once in
+// trim.cpp. Not part of the library.
 
 #include <string>
 #include <vector>

@@ -2,6 +2,7 @@
 // (2-D numpy arrays) and damping identification, all in C++ with the GIL released.
 #include <cstdint>
 
+#include "../../examples/support/trim_report.hpp"
 #include "common.hpp"
 
 namespace lumbricus::python {
@@ -25,7 +26,7 @@ TrimOut to_trim_out(const analysis::TrimResult<M>& r) {
   o.iterations = r.iterations;
   o.turning = r.turning;
   o.pose_independent = r.pose_independent;
-  o.lines = analysis::format_trim(r);
+  o.lines = swim::format_trim(r);
   return o;
 }
 

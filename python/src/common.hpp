@@ -17,7 +17,7 @@
 
 #include <lumbricus/analysis/identification.hpp>
 #include <lumbricus/analysis/locomotion_maps.hpp>
-#include <lumbricus/analysis/steady_state.hpp>
+#include <lumbricus/analysis/trim.hpp>
 #include <lumbricus/integration/realtime.hpp>
 #include <lumbricus/integration/simulate.hpp>
 #include <lumbricus/integration/stepper_registry.hpp>

@@ -14,8 +14,11 @@
 #include <lumbricus/analysis.hpp>
 #include <lumbricus/lumbricus.hpp>
 
+#include "../../examples/support/trim_report.hpp"  // format_trim: the maneuver --trim text
+
 using namespace lumbricus;
 using namespace lumbricus::analysis;
+using swim::format_trim;
 using F4 = Vector4<double>;
 using D = presets::Fang2021Data;
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// @brief Closed-form steady states of the decoupled swimming models (Eq. 4, 6, 9/10): the
-/// oracles that the Newton trim of steady_state.hpp is checked against, and its start guesses.
+/// oracles that the Newton trim of trim.hpp is checked against, and its start guesses.
 
 #include <cmath>
 #include <limits>

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include <lumbricus/analysis/steady_state.hpp>
+#include <lumbricus/analysis/detail/text.hpp>
 #include <lumbricus/core/error.hpp>
 #include <lumbricus/vehicle/damping.hpp>
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include <lumbricus/analysis/parallel.hpp>
-#include <lumbricus/analysis/steady_state.hpp>
+#include <lumbricus/analysis/trim.hpp>
 #include <lumbricus/core/error.hpp>
 
 namespace lumbricus::analysis {
