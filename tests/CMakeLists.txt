@@ -91,6 +91,9 @@ target_link_libraries(readme_example PRIVATE lumbricus_dev)
 lumbricus_use_pch(readme_example)
 add_test(NAME "readme: usage example compiles and runs" COMMAND readme_example)
 
+# The docs/ pages' examples (docs/*.md, "<!-- docs-example -->"): one TU, one ctest per page.
+include(${CMAKE_CURRENT_SOURCE_DIR}/docs_examples.cmake)
+
 # Hostile input, from outside: every case of tests/cli/hostile.table is one ctest (exit code,
 # message, one-line usage errors, whole CSV rows, a timeout and a memory cap per case). The
 # tools are examples: a build without them (the sanitizer pass of .ci/run, which sets
