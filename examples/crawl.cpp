@@ -7,8 +7,8 @@
 // with --csv writes t,head,tail,mean (seconds; metres, displacements from the start, positive
 // forward), one row per sample including t = 0. Bad arguments: one line on stderr naming the
 // flag, exit code 2.
-#include <lumbricus/core/csv_file.hpp>
 #include <lumbricus/gait.hpp>
+#include <lumbricus/io/csv_file.hpp>
 #include <lumbricus/presets/fang2021/gait.hpp>
 
 #include <cstdint>
@@ -125,14 +125,13 @@ int run(int argc, char** argv) {
 
   if (csv_wanted) {
     lumbricus::CsvFile csv(args.get("--csv"), "t,head,tail,mean", "--csv");
-    char buf[160];
+    lumbricus::CsvRow row;
     const auto total = static_cast<std::int64_t>(rows) - 1;
     for (std::int64_t i = 0; i <= total; ++i) {
       const double t = dt * static_cast<double>(i) / static_cast<double>(samples);
       const lumbricus::CrawlSample<double> s = kinematics.sample(t);
-      const int n =
-          std::snprintf(buf, sizeof buf, "%.12g,%.12g,%.12g,%.12g", s.t, s.head, s.tail, s.mean);
-      csv.row(std::string_view(buf, static_cast<std::size_t>(n)));
+      row.clear();
+      csv.row(row.number(s.t).number(s.head).number(s.tail).number(s.mean).view());
     }
     csv.close();
   }

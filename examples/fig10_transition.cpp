@@ -8,7 +8,7 @@
 //
 //   fig10_transition [--swim SECONDS] [--csv FILE] [--png FILE]     (--swim in [0, 3600])
 //
-// --csv writes t,mode,x,y,z,psi,u,speed,deployment,module_x (multimode/csv.hpp); --png draws
+// --csv writes t,mode,x,y,z,psi,u,speed,deployment,module_x (io/csv.hpp); --png draws
 // the PNG with gnuplot (examples/scripts/plot_fig10.sh); a PNG that cannot be drawn fails the
 // run (exit 1).
 #include <lumbricus/lumbricus.hpp>

@@ -145,7 +145,7 @@ int run(int argc, char** argv) {
       std::sqrt(robot.damping().Z_w_absw / robot.damping().X_uu),
       surge_steady_speed(robot.damping(), 0.6).value(),
       heave_steady_speed(robot.damping(), 2.0).value());
-  if (!prefix.empty()) write_csv(pts, prefix + "fig13a.csv");
+  if (!prefix.empty()) lumbricus::write_csv(prefix + "fig13a.csv", pts);
 
   // (b), (c)
   const auto grid = linspace(-range, range, n);
@@ -161,7 +161,7 @@ int run(int argc, char** argv) {
       "V = %.4f m/s (paper ODE45 1.079, CFD 0.855)\n",
       circle.turning.diameter, circle.turning.speed);
   if (!prefix.empty()) {
-    map.write_csv(prefix + "fig13bc.csv");
+    lumbricus::write_csv(prefix + "fig13bc.csv", map);
     if (out.csv_requested())
       std::printf("\nwrote %sfig13a.csv and %sfig13bc.csv\n", prefix.c_str(), prefix.c_str());
   }

@@ -4,7 +4,6 @@
 
 #include <Eigen/LU>
 #include <cmath>
-#include <fstream>
 #include <limits>
 
 #include "closed_loop_run.hpp"
@@ -61,22 +60,23 @@ Result run_ideal(const Options& o) {
 }
 
 void write_csv(const Options& o, const Result& r) {
-  std::ofstream f(o.csv);
-  if (!f) throw invalid_parameter("csv", "cannot open '" + o.csv + "' for writing");
-  f << "t,x,y,z,phi,theta,psi,u,v,w,p,q,r,F_L,F_R,F_F,F_B,psi_ref,z_ref,u_ref";
   const bool mission = !o.waypoints.empty();
-  f << (mission ? ",wp\n" : "\n");
-  f.precision(10);
+  CsvFile f(o.csv,
+            std::string("t,x,y,z,phi,theta,psi,u,v,w,p,q,r,F_L,F_R,F_F,F_B,psi_ref,z_ref,u_ref") +
+                (mission ? ",wp" : ""),
+            "csv");
+  CsvRow line;
   for (const Row& row : r.rows) {
-    f << row.t;
-    for (int i = 0; i < 6; ++i) f << ',' << row.eta(i);
-    for (int i = 0; i < 6; ++i) f << ',' << row.nu(i);
-    for (int i = 0; i < 4; ++i) f << ',' << row.force(i);
-    f << ',' << row.psi_ref << ',' << row.z_ref << ',' << row.u_ref;
-    if (mission) f << ',' << row.wp;
-    f << '\n';
+    line.clear();
+    line.number(row.t);
+    for (int i = 0; i < 6; ++i) line.number(row.eta(i));
+    for (int i = 0; i < 6; ++i) line.number(row.nu(i));
+    for (int i = 0; i < 4; ++i) line.number(row.force(i));
+    line.number(row.psi_ref).number(row.z_ref).number(row.u_ref);
+    if (mission) line.number(row.wp);
+    f.row(line.view());
   }
-  if (!f) throw invalid_parameter("csv", "writing '" + o.csv + "' failed");
+  f.close();
 }
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include <lumbricus/core.hpp>
 #include <lumbricus/gait.hpp>
 #include <lumbricus/integration.hpp>
+#include <lumbricus/io.hpp>
 #include <lumbricus/models.hpp>
 #include <lumbricus/multimode.hpp>
 #include <lumbricus/presets.hpp>

@@ -213,7 +213,7 @@ class AutopilotResult(Result):
         with open(path, "w") as f:
             f.write(header + "\n")
             for row in rows.tolist():
-                f.write(",".join("%.10g" % v for v in row) + "\n")
+                f.write(",".join("%.10g" % (v + 0.0) for v in row) + "\n")
 
 
 def _initial_state(model, x0, eta0, nu0):

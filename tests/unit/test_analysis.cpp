@@ -334,7 +334,7 @@ TEST_CASE(
   // CSV: header, one line per cell, the special regions spelled out.
   const char* tmp = std::getenv("LUMBRICUS_TEST_TMP");
   const std::string path = std::string(tmp ? tmp : ".") + "/test_analysis_map.csv";
-  map.write_csv(path);
+  write_csv(path, map);
   std::ifstream is(path);
   std::stringstream ss;
   ss << is.rdbuf();
@@ -346,7 +346,7 @@ TEST_CASE(
   CHECK(contains(csv, ",0,-inf,spin,"));
   CHECK_FALSE(contains(csv, "nan"));
   CHECK(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')) == n * n + 1);
-  CHECK_THROWS_AS(map.write_csv("/nonexistent-dir/x.csv"), invalid_parameter);
+  CHECK_THROWS_AS(write_csv("/nonexistent-dir/x.csv", map), invalid_parameter);
 }
 
 TEST_CASE("a sweep is bit-identical with 1, 2 and 4 threads") {

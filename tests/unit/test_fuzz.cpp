@@ -7,6 +7,7 @@
 
 #include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <random>
 #include <string>
@@ -393,6 +394,39 @@ TEST_CASE("fuzz: CSV writers report a full disk and never leave a partial row") 
   f.row("1,2");
   CHECK_THROWS_AS(f.flush(), io_error);
   CHECK_THROWS_AS(f.row("a\nb"), invalid_parameter);
+}
+
+TEST_CASE("csv: one number format (10 digits, no negative zero, inf / nan spelled) and rows") {
+  auto num = [](double x) {
+    char buf[csv_number_size + 1];
+    return std::string(buf, static_cast<std::size_t>(csv_number(buf, x)));
+  };
+  CHECK(num(1.0797123456789) == "1.079712346");  // rounded to 10 significant digits
+  CHECK(num(0.1) == "0.1");
+  CHECK(num(-0.0) == "0");
+  CHECK(num(3.0) == "3");
+  CHECK(num(1e-300) == "1e-300");
+  CHECK(num(-1.7976931348623157e308) == "-1.797693135e+308");
+  CHECK(num(std::numeric_limits<double>::infinity()) == "inf");
+  CHECK(num(-std::numeric_limits<double>::infinity()) == "-inf");
+  CHECK(num(-std::numeric_limits<double>::quiet_NaN()) == "nan");
+  // 10 significant digits: read back, a number is within half a unit of its 10th digit.
+  const double x = 2.0 / 3.0;
+  CHECK(std::abs(std::strtod(num(x).c_str(), nullptr) - x) <= 5e-10 * x);
+
+  CsvRow row;
+  row.number(1.5).text("swimming").number(-0.0);
+  CHECK(row.view() == "1.5,swimming,0");
+  row.clear();
+  CHECK(row.view().empty());
+  const std::size_t before = lumbricus_test::allocations();
+  for (int i = 0; i < 80; ++i) row.number(-1.234567891e-100);  // 80 x 17 characters
+  CHECK(lumbricus_test::allocations() == before);              // built in place
+  CHECK_THROWS_AS(
+      [&] {
+        for (int i = 0; i < 400; ++i) row.number(1.0);
+      }(),
+      invalid_parameter);  // past CsvRow::capacity: refused, never truncated
 }
 
 TEST_CASE(

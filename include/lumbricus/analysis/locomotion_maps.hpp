@@ -5,8 +5,6 @@
 /// diameter over a grid of left/right propeller forces. Sweeps run on all cores and are
 /// deterministic.
 
-#include <cstdio>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -131,56 +129,7 @@ struct TurningMap {
     if (iR >= F_R.size()) throw invalid_parameter("iR", "must be < F_R.size()");
     return cells[iR * F_L.size() + iL];
   }
-
-  /// @brief Writes the map as CSV, one line per cell, header
-  /// `F_L,F_R,status,u,v,r,speed,diameter,log10_diameter,category,direction,stability`:
-  /// forces [N], u and v [m/s], r [rad/s], speed = sqrt(u^2 + v^2) [m/s] (Fig. 13b), diameter
-  /// [m] and log10_diameter (Fig. 13c) written as `inf` / `-inf` in the straight (infinite)
-  /// and spin (infinitesimal) regions, category (circle, straight, spin, rest, n/a), direction
-  /// (left, right, none), stability (stable, marginal, unstable, unknown), status (converged,
-  /// no steady state, ...). Numbers with 17 significant digits (round-trip exact).
-  /// @throws invalid_parameter("path", ...) when the file cannot be opened; io_error naming the
-  /// file when writing or closing it fails
-  void write_csv(const std::string& path) const {
-    std::ofstream os(path);
-    if (!os) throw invalid_parameter("path", "cannot be opened for writing: " + path);
-    os << "F_L,F_R,status,u,v,r,speed,diameter,log10_diameter,category,direction,stability\n";
-    for (const TurningMapCell& c : cells) {
-      os << num(c.F_L) << ',' << num(c.F_R) << ',' << to_string(c.status) << ',' << num(c.u) << ','
-         << num(c.v) << ',' << num(c.r) << ',' << num(c.turning.speed) << ','
-         << num(c.turning.diameter) << ',' << num(c.turning.log10_diameter) << ','
-         << to_string(c.turning.category) << ',' << to_string(c.turning.direction) << ','
-         << to_string(c.stability) << '\n';
-    }
-    os.close();  // flushes: a full disk shows here, not in the destructor
-    if (!os) throw io_error(path, "write failed");
-  }
-
-  /// @brief Number formatting of the CSV files: %.17g, and inf / -inf / nan spelled out.
-  [[nodiscard]] static std::string num(double x) {
-    if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-    if (std::isnan(x)) return "nan";
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", x);
-    return buf;
-  }
 };
-
-/// @brief Writes Fig. 13(a) as CSV with header
-/// `coupled_force,horizontal_speed,vertical_speed,horizontal_status,vertical_status`
-/// (force [N], speeds [m/s]). @throws invalid_parameter("path", ...) when the file cannot be
-/// opened; io_error naming the file when writing or closing it fails
-inline void write_csv(const std::vector<CoupledForceSpeed>& points, const std::string& path) {
-  std::ofstream os(path);
-  if (!os) throw invalid_parameter("path", "cannot be opened for writing: " + path);
-  os << "coupled_force,horizontal_speed,vertical_speed,horizontal_status,vertical_status\n";
-  for (const CoupledForceSpeed& p : points)
-    os << TurningMap::num(p.coupled_force) << ',' << TurningMap::num(p.horizontal_speed) << ','
-       << TurningMap::num(p.vertical_speed) << ',' << to_string(p.horizontal_status) << ','
-       << to_string(p.vertical_status) << '\n';
-  os.close();  // flushes: a full disk shows here, not in the destructor
-  if (!os) throw io_error(path, "write failed");
-}
 
 /// @brief Fig. 13(b)/(c): the steady turning state at every (F_L, F_R) of a grid, with the
 /// vertical propellers at (F_F, F_B), on `options.threads` threads.
