@@ -3,9 +3,9 @@
 // Counts heap allocations program-wide by replacing every replaceable form of the global
 // operator new / delete, so that a test can show a hot path does not allocate:
 //
-//   const std::size_t before = lumbricus_test::allocations();
+//   const std::size_t before = lumbricus::test::allocations();
 //   ...                                       // the code under test
-//   CHECK(lumbricus_test::allocations() == before);
+//   CHECK(lumbricus::test::allocations() == before);
 //
 // INCLUDE THIS HEADER IN EXACTLY ONE TRANSLATION UNIT PER EXECUTABLE. The replacement operators
 // below are ordinary (non-inline) definitions, as the standard requires of replacements
@@ -22,7 +22,7 @@
 #include <cstdlib>
 #include <new>
 
-namespace lumbricus_test {
+namespace lumbricus::test {
 
 namespace detail {
 // Constant-initialized, so it is usable by allocations made during dynamic initialization.
@@ -48,7 +48,7 @@ inline std::size_t allocations() {
   return detail::allocation_count.load(std::memory_order_relaxed);
 }
 
-}  // namespace lumbricus_test
+}  // namespace lumbricus::test
 
 // ---- The replacement allocation functions (non-inline: once per program). ---------------------
 // GCC sees the replaced operator new (malloc) and delete (free) inlined into one function and
@@ -56,28 +56,28 @@ inline std::size_t allocations() {
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t n) {
-  return lumbricus_test::detail::or_throw(lumbricus_test::detail::counted(n));
+  return lumbricus::test::detail::or_throw(lumbricus::test::detail::counted(n));
 }
 void* operator new[](std::size_t n) {
-  return lumbricus_test::detail::or_throw(lumbricus_test::detail::counted(n));
+  return lumbricus::test::detail::or_throw(lumbricus::test::detail::counted(n));
 }
 void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  return lumbricus_test::detail::counted(n);
+  return lumbricus::test::detail::counted(n);
 }
 void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
-  return lumbricus_test::detail::counted(n);
+  return lumbricus::test::detail::counted(n);
 }
 void* operator new(std::size_t n, std::align_val_t a) {
-  return lumbricus_test::detail::or_throw(lumbricus_test::detail::counted(n, a));
+  return lumbricus::test::detail::or_throw(lumbricus::test::detail::counted(n, a));
 }
 void* operator new[](std::size_t n, std::align_val_t a) {
-  return lumbricus_test::detail::or_throw(lumbricus_test::detail::counted(n, a));
+  return lumbricus::test::detail::or_throw(lumbricus::test::detail::counted(n, a));
 }
 void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return lumbricus_test::detail::counted(n, a);
+  return lumbricus::test::detail::counted(n, a);
 }
 void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return lumbricus_test::detail::counted(n, a);
+  return lumbricus::test::detail::counted(n, a);
 }
 void operator delete(void* p) noexcept {
   std::free(p);

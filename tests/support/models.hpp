@@ -1,5 +1,6 @@
 #pragma once
-// Helpers shared by the swimming-model tests (test_models*.cpp).
+// Test support (namespace lumbricus::test, like every tests/support header): helpers shared
+// by the swimming-model tests (test_models*.cpp).
 #include <lumbricus/lumbricus.hpp>
 
 namespace lumbricus::test {

@@ -275,9 +275,9 @@ TEST_CASE("External load through make_system, the actuated model and RealtimeLoo
     return Vector4<double>(0.5, 0.5, 0, 0);
   };
   loop.run(10, ctrl);
-  const std::size_t before = lumbricus_test::allocations();
+  const std::size_t before = lumbricus::test::allocations();
   loop.run(19990, ctrl);
-  CHECK(lumbricus_test::allocations() == before);
+  CHECK(lumbricus::test::allocations() == before);
   CHECK((loop.state() - x2).norm() < 1e-12);
 }
 

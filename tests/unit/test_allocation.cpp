@@ -207,12 +207,12 @@ TEST_CASE("Allocation: validation names the parameter; the call never allocates"
   Vector6<double> tau;
   tau << 5, 0, -3, 0, 0.4, 0.7;
   control::AllocationResult<double, 4> out;
-  const std::size_t before = lumbricus_test::allocations();
+  const std::size_t before = lumbricus::test::allocations();
   alloc.allocate(tau, out);
   auto copy = alloc;
   copy.reconfigure(presets::fang2021_propellers().at(0.3));
   copy.allocate(tau, out);
-  CHECK(lumbricus_test::allocations() == before);
+  CHECK(lumbricus::test::allocations() == before);
   CHECK(out.saturated);
   // The preset's allocator: the propellers' static limits ahead and astern.
   const auto fa = presets::fang2021_allocator();

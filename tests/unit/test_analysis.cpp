@@ -15,6 +15,7 @@
 #include <lumbricus/lumbricus.hpp>
 
 #include "../../examples/support/trim_report.hpp"  // format_trim: the maneuver --trim text
+#include "../support/files.hpp"
 
 using namespace lumbricus;
 using namespace lumbricus::analysis;
@@ -332,13 +333,9 @@ TEST_CASE(
   // The paper's circle is a grid point: F_L = 10 (i = 20), F_R = -5 (j = 5).
   CHECK(map.at(20, 5).turning.diameter == doctest::Approx(D::circle_diameter).epsilon(1e-3));
   // CSV: header, one line per cell, the special regions spelled out.
-  const char* tmp = std::getenv("LUMBRICUS_TEST_TMP");
-  const std::string path = std::string(tmp ? tmp : ".") + "/test_analysis_map.csv";
+  const std::string path = test::tmp_path("test_analysis_map.csv");
   write_csv(path, map);
-  std::ifstream is(path);
-  std::stringstream ss;
-  ss << is.rdbuf();
-  const std::string csv = ss.str();
+  const std::string csv = test::read_file(path);
   CHECK(
       csv.rfind("F_L,F_R,status,u,v,r,speed,diameter,log10_diameter,category,direction,stability\n",
                 0) == 0);

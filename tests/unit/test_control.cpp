@@ -462,9 +462,9 @@ TEST_CASE("the closed-loop six-DOF quaternion tick never allocates") {
   o.measure = false;
   RealtimeLoop<Model> rt(m, Model::make_state(), 0.0, o);
   rt.step(loop);  // the first tick starts the guidance and the reference models
-  const std::size_t before = lumbricus_test::allocations();
+  const std::size_t before = lumbricus::test::allocations();
   for (int k = 0; k < 2000; ++k) rt.step(loop);
-  CHECK(lumbricus_test::allocations() == before);
+  CHECK(lumbricus::test::allocations() == before);
   CHECK(rt.samples() == 401);
   CHECK(loop.guidance().active() >= 0);
 }

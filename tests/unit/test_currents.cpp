@@ -243,10 +243,10 @@ TEST_CASE("the real-time loop sees a current changed between ticks, without allo
   loop.run(100, zero);
   CHECK(loop.state()(0) == Approx(0.2).epsilon(1e-12));
   const Current<double> east{Vector3<double>(0, 0.3, 0)};
-  const std::size_t before = lumbricus_test::allocations();
+  const std::size_t before = lumbricus::test::allocations();
   m.set_current(east);
   loop.run(100, zero);
-  CHECK(lumbricus_test::allocations() == before);
+  CHECK(lumbricus::test::allocations() == before);
   CHECK(loop.state()(0) == Approx(0.2).epsilon(1e-12));
   CHECK(loop.state()(1) == Approx(0.3).epsilon(1e-12));
   // a refused current leaves the model as it was

@@ -419,9 +419,9 @@ TEST_CASE("csv: one number format (10 digits, no negative zero, inf / nan spelle
   CHECK(row.view() == "1.5,swimming,0");
   row.clear();
   CHECK(row.view().empty());
-  const std::size_t before = lumbricus_test::allocations();
+  const std::size_t before = lumbricus::test::allocations();
   for (int i = 0; i < 80; ++i) row.number(-1.234567891e-100);  // 80 x 17 characters
-  CHECK(lumbricus_test::allocations() == before);              // built in place
+  CHECK(lumbricus::test::allocations() == before);             // built in place
   CHECK_THROWS_AS(
       [&] {
         for (int i = 0; i < 400; ++i) row.number(1.0);
@@ -440,10 +440,10 @@ TEST_CASE(
   auto ck = steppers::make_controlled<steppers::cash_karp54<SurgeYaw<>>>(1e-9, 1e-6);
   steppers::bulirsch_stoer<SurgeYaw<>> bs(1e-9, 1e-6);
   auto count = [&](auto& stepper) {
-    const std::size_t before = lumbricus_test::allocations();
+    const std::size_t before = lumbricus::test::allocations();
     const auto r = simulate(sys, stepper, x0, 0.0, 60.0, 0.01, NullObserver{});
     CHECK(finite(r.state));
-    return lumbricus_test::allocations() - before;
+    return lumbricus::test::allocations() - before;
   };
   CHECK(count(rk4) == 0);
   CHECK(count(dopri) == 0);

@@ -6,16 +6,15 @@
 #include <fstream>
 #include <lumbricus/lumbricus.hpp>
 
+#include "../support/files.hpp"
+
 using namespace lumbricus;
 using doctest::Approx;
 
+using lumbricus::test::tmp_path;
+
 namespace {
 const auto kVehicle = presets::fang2021<double>();
-
-std::string tmp_path(const char* name) {
-  const char* dir = std::getenv("LUMBRICUS_TEST_TMP");
-  return std::string(dir ? dir : "/tmp") + "/" + name;
-}
 
 // Surge closed form: u(t) = V tanh(t X_uu V / (m + lambda11)).
 double surge_exact(double F, double t) {

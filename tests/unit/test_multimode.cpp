@@ -420,17 +420,17 @@ TEST_CASE("transition: zero swim duration ends at the expansion") {
 
 TEST_CASE("transition: sampling does not allocate (only the reserved trajectory)") {
   const auto mission = small_transition<SurgeYaw<>>(paper_crawl());
-  const std::size_t before = lumbricus_test::allocations();
+  const std::size_t before = lumbricus::test::allocations();
   double sum = 0;
   for (int i = 0; i < 1000; ++i) sum += mission.crawl_sample(i * 1e-3).position(0);
   const auto x0 = mission.initial_swim_state();
   for (int i = 0; i < 1000; ++i) sum += mission.swim_sample(x0, 1.0).u;
   sum += crawl_velocity(mission.crawl(), 0.3);
-  CHECK(lumbricus_test::allocations() == before);
+  CHECK(lumbricus::test::allocations() == before);
   CHECK(sum > 0);
-  const std::size_t before_run = lumbricus_test::allocations();
+  const std::size_t before_run = lumbricus::test::allocations();
   const auto tr = mission.run(fang2021_transition::forward_forces());
-  CHECK(lumbricus_test::allocations() - before_run == 1);  // the reserve
+  CHECK(lumbricus::test::allocations() - before_run == 1);  // the reserve
   CHECK(tr.samples.size() <= mission.sample_capacity());
 }
 

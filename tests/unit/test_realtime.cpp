@@ -17,7 +17,7 @@
 using namespace lumbricus;
 
 namespace {
-using lumbricus_test::allocations;
+using lumbricus::test::allocations;
 
 // A state with every velocity and angle of the model non-zero (small pitch).
 template <class Model>
