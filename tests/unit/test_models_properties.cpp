@@ -259,3 +259,23 @@ TEST_CASE("the kernel is taken only where the structure allows it") {
   CHECK_FALSE(Surge<>(offset).uses_kernel());
   CHECK(Heave<>(offset).uses_kernel());
 }
+
+TEST_CASE("a quaternion state from a position, a quaternion and a velocity") {
+  using Q = SixDof<double, QuaternionAttitude>;
+  Vector6<double> eta, nu;
+  eta << 1.0, -2.0, 3.0, 0.2, -0.3, 0.5;
+  nu << 0.3, -0.1, 0.05, 0.4, 0.2, -0.3;
+  const auto ref = Q::make_state(eta, nu);
+  // The same attitude given as a scaled quaternion: normalised, the same state.
+  const Vector4<double> q = 2.5 * quaternion_from_euler(0.2, -0.3, 0.5);
+  const auto x = Q::make_quaternion_state(Vector3<double>(1.0, -2.0, 3.0), q, nu);
+  CHECK((x - ref).cwiseAbs().maxCoeff() < 1e-15);
+  CHECK((Q::position(x) - Vector3<double>(1.0, -2.0, 3.0)).norm() == 0.0);
+  CHECK(Q::quaternion(x).norm() == Approx(1.0).epsilon(1e-15));
+  CHECK((Q::pose(x) - eta).cwiseAbs().maxCoeff() < 1e-12);
+  CHECK_THROWS_WITH_AS(Q::make_quaternion_state(Vector3<double>::Zero(), Vector4<double>::Zero()),
+                       doctest::Contains("quaternion"), invalid_parameter);
+  CHECK_THROWS_AS(Q::make_quaternion_state(Vector3<double>::Zero(),
+                                           Vector4<double>(std::nan(""), 1.0, 0.0, 0.0)),
+                  invalid_parameter);
+}

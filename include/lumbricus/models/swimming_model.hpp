@@ -4,6 +4,7 @@
 /// of active DOFs: Surge, Heave, SurgeYaw, Planar, Vertical and SixDof are all this class.
 
 #include <Eigen/LU>
+#include <cmath>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -248,6 +249,36 @@ class SwimmingModel {
     }
     for (int i = 0; i < velocity_size; ++i) x(pose_size + i) = nu(idx(i));
     return x;
+  }
+  /// @brief A quaternion-attitude state from a global position p [m] (NED), an attitude
+  /// quaternion q = [qw qx qy qz] (body -> NED, normalised here; a zero or non-finite q is
+  /// refused) and the velocity relative to the water nu_r [m/s, rad/s] (body frame).
+  /// Only for QuaternionAttitude.
+  /// @throws invalid_parameter naming "quaternion" if q has no direction or is not finite
+  static state_type make_quaternion_state(
+      const Vector3<Scalar>& p, const Vector4<Scalar>& q,
+      const Vector6<Scalar>& nu = Vector6<Scalar>::Zero()) requires is_quaternion {
+    using std::sqrt;
+    const Scalar n2 = q.squaredNorm();
+    if (!(detail::value_of(n2) > 0.0) || !std::isfinite(detail::value_of(n2)))
+      throw invalid_parameter("quaternion", "must be finite and non-zero (got norm^2 = " +
+                                                detail::to_string_value(detail::value_of(n2)) +
+                                                ")");
+    state_type x;
+    x.template head<3>() = p;
+    x.template segment<4>(3) = q / sqrt(n2);
+    x.template tail<6>() = nu;
+    return x;
+  }
+  /// @brief The position [m] (NED) of a quaternion-attitude state. Only for QuaternionAttitude.
+  static Vector3<Scalar> position(const state_type& x) requires is_quaternion {
+    return x.template head<3>();
+  }
+  /// @brief The attitude quaternion [qw qx qy qz] (body -> NED) of a quaternion-attitude
+  /// state, as stored (unit norm up to the normalisation tolerance). Only for
+  /// QuaternionAttitude.
+  static Vector4<Scalar> quaternion(const state_type& x) requires is_quaternion {
+    return x.template segment<4>(3);
   }
   /// @brief Name of state component i, e.g. "psi" or "u" (for error messages and CSV).
   static std::string state_name(int i) {
