@@ -153,10 +153,34 @@ struct Vertical {
   }
 };
 
-// Six DOF, Euler ZYX attitude, state [x y z phi theta psi u v w p q r]:
-//   eta' = J(eta) nu,  M nu' = tau - C(nu) nu - d(nu)   (g = 0),
+// The six-DOF kinetics shared by both attitudes: nu' from nu = x[0..5] (body frame) into
+// dnu[0..5]:  M nu' = tau - C(nu) nu - d(nu)  (g = 0),
 //   C(nu) nu = [w x a1 ; v x a1 + w x a2], a1 = M_11 v, a2 = M_22 w (rigid body + added mass,
 //   both diagonal here), v = [u v w], w = [p q r].
+inline void six_dof_kinetics(const Params* p, const double* f, const double* nu, double* dnu) {
+  const double u = nu[0], v = nu[1], w = nu[2], pp = nu[3], q = nu[4], r = nu[5];
+  const double* M = p->M;
+  const double a1x = M[0] * u, a1y = M[1] * v, a1z = M[2] * w;
+  const double a2x = M[3] * pp, a2y = M[4] * q, a2z = M[5] * r;
+  const double c0 = q * a1z - r * a1y;
+  const double c1 = r * a1x - pp * a1z;
+  const double c2 = pp * a1y - q * a1x;
+  const double c3 = (v * a1z - w * a1y) + (q * a2z - r * a2y);
+  const double c4 = (w * a1x - u * a1z) + (r * a2x - pp * a2z);
+  const double c5 = (u * a1y - v * a1x) + (pp * a2y - q * a2x);
+  // tau = B f (four propellers)
+  const double X = f[0] + f[1], Z = f[2] + f[3];
+  const double Mt = -p->L_F * f[2] + p->L_B * f[3], N = p->L_L * f[0] - p->L_R * f[1];
+  dnu[0] = (X - c0 - p->X_uu * u * std::fabs(u)) * p->invM[0];
+  dnu[1] = (-c1 - p->Y_vv * v * std::fabs(v)) * p->invM[1];
+  dnu[2] = (Z - c2 - p->Z_ww * w * std::fabs(w)) * p->invM[2];
+  dnu[3] = (-c3 - p->K_p * pp) * p->invM[3];
+  dnu[4] = (Mt - c4 - p->M_qq * q * std::fabs(q)) * p->invM[4];
+  dnu[5] = (N - c5 - p->N_rr * r * std::fabs(r)) * p->invM[5];
+}
+
+// Six DOF, Euler ZYX attitude, state [x y z phi theta psi u v w p q r]: eta' = J(eta) nu and
+// the kinetics above.
 struct SixDofEuler {
   static constexpr int n = 12;
   const Params* p;
@@ -164,25 +188,7 @@ struct SixDofEuler {
   void operator()(const double* x, double* dx) const {
     const double phi = x[3], theta = x[4], psi = x[5];
     const double u = x[6], v = x[7], w = x[8], pp = x[9], q = x[10], r = x[11];
-    const double* M = p->M;
-    const double a1x = M[0] * u, a1y = M[1] * v, a1z = M[2] * w;
-    const double a2x = M[3] * pp, a2y = M[4] * q, a2z = M[5] * r;
-    // C nu
-    const double c0 = q * a1z - r * a1y;
-    const double c1 = r * a1x - pp * a1z;
-    const double c2 = pp * a1y - q * a1x;
-    const double c3 = (v * a1z - w * a1y) + (q * a2z - r * a2y);
-    const double c4 = (w * a1x - u * a1z) + (r * a2x - pp * a2z);
-    const double c5 = (u * a1y - v * a1x) + (pp * a2y - q * a2x);
-    // tau = B f (four propellers)
-    const double X = f[0] + f[1], Z = f[2] + f[3];
-    const double Mt = -p->L_F * f[2] + p->L_B * f[3], N = p->L_L * f[0] - p->L_R * f[1];
-    dx[6] = (X - c0 - p->X_uu * u * std::fabs(u)) * p->invM[0];
-    dx[7] = (-c1 - p->Y_vv * v * std::fabs(v)) * p->invM[1];
-    dx[8] = (Z - c2 - p->Z_ww * w * std::fabs(w)) * p->invM[2];
-    dx[9] = (-c3 - p->K_p * pp) * p->invM[3];
-    dx[10] = (Mt - c4 - p->M_qq * q * std::fabs(q)) * p->invM[4];
-    dx[11] = (N - c5 - p->N_rr * r * std::fabs(r)) * p->invM[5];
+    six_dof_kinetics(p, f, x + 6, dx + 6);
     // Kinematics
     const double cf = std::cos(phi), sf = std::sin(phi), ct = std::cos(theta), st = std::sin(theta),
                  cp = std::cos(psi), sp = std::sin(psi);
@@ -204,23 +210,7 @@ struct SixDofQuaternion {
   const double* f;
   void operator()(const double* x, double* dx) const {
     const double u = x[7], v = x[8], w = x[9], pp = x[10], q = x[11], r = x[12];
-    const double* M = p->M;
-    const double a1x = M[0] * u, a1y = M[1] * v, a1z = M[2] * w;
-    const double a2x = M[3] * pp, a2y = M[4] * q, a2z = M[5] * r;
-    const double c0 = q * a1z - r * a1y;
-    const double c1 = r * a1x - pp * a1z;
-    const double c2 = pp * a1y - q * a1x;
-    const double c3 = (v * a1z - w * a1y) + (q * a2z - r * a2y);
-    const double c4 = (w * a1x - u * a1z) + (r * a2x - pp * a2z);
-    const double c5 = (u * a1y - v * a1x) + (pp * a2y - q * a2x);
-    const double X = f[0] + f[1], Z = f[2] + f[3];
-    const double Mt = -p->L_F * f[2] + p->L_B * f[3], N = p->L_L * f[0] - p->L_R * f[1];
-    dx[7] = (X - c0 - p->X_uu * u * std::fabs(u)) * p->invM[0];
-    dx[8] = (-c1 - p->Y_vv * v * std::fabs(v)) * p->invM[1];
-    dx[9] = (Z - c2 - p->Z_ww * w * std::fabs(w)) * p->invM[2];
-    dx[10] = (-c3 - p->K_p * pp) * p->invM[3];
-    dx[11] = (Mt - c4 - p->M_qq * q * std::fabs(q)) * p->invM[4];
-    dx[12] = (N - c5 - p->N_rr * r * std::fabs(r)) * p->invM[5];
+    six_dof_kinetics(p, f, x + 7, dx + 7);
     const double q0 = x[3], q1 = x[4], q2 = x[5], q3 = x[6];
     const double nq = std::sqrt(q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3);
     const double qw = q0 / nq, qx = q1 / nq, qy = q2 / nq, qz = q3 / nq;
