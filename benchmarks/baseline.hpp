@@ -9,6 +9,7 @@
 //   X_uu u|u|, Y_v|v| v|v|, Z_w|w| w|w|, K_p p, M_q|q| q|q|, N_r|r| r|r|.
 // from_vehicle() checks these assumptions and throws std::invalid_argument otherwise.
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <stdexcept>
@@ -247,5 +248,78 @@ void rk4_step(const F& f, double* x, double h) {
   f(y, k4);
   for (int i = 0; i < n; ++i) x[i] = x[i] + h6 * k1[i] + h3 * k2[i] + h3 * k3[i] + h6 * k4[i];
 }
+
+// Controlled Dormand-Prince 5(4) with odeint's step control, written out: FSAL (k1 is the last
+// step's end derivative), the error estimate of the 5th against the 4th order solution, the
+// error norm max_i |err_i| / (atol + rtol (|x_i| + |h| |k1_i|)), a rejected trial shrinks h by
+// max(0.9 err^(-1/3), 0.2), an accepted one with err < 0.5 grows it by 0.9 err^(-1/5) (err at
+// least 5^-5). The sums run in odeint's order, so the library's controlled dopri5 and this one
+// take the same steps to round-off.
+template <class F>
+struct Dopri5 {
+  static constexpr int n = F::n;
+  double atol, rtol;
+  double k1[n] = {};
+  bool first = true;
+
+  // One trial of h from (t, x); true (x, t advanced) when accepted. h is the next trial.
+  bool try_step(const F& f, double* x, double& t, double& h) {
+    if (first) {
+      f(x, k1);
+      first = false;
+    }
+    double k2[n], k3[n], k4[n], k5[n], k6[n], k7[n], y[n], xn[n];
+    const double a21 = h * (1.0 / 5.0);
+    const double a31 = h * (3.0 / 40.0), a32 = h * (9.0 / 40.0);
+    const double a41 = h * (44.0 / 45.0), a42 = h * (-56.0 / 15.0), a43 = h * (32.0 / 9.0);
+    const double a51 = h * (19372.0 / 6561.0), a52 = h * (-25360.0 / 2187.0),
+                 a53 = h * (64448.0 / 6561.0), a54 = h * (-212.0 / 729.0);
+    const double a61 = h * (9017.0 / 3168.0), a62 = h * (-355.0 / 33.0),
+                 a63 = h * (46732.0 / 5247.0), a64 = h * (49.0 / 176.0),
+                 a65 = h * (-5103.0 / 18656.0);
+    const double c1 = 35.0 / 384.0, c3 = 500.0 / 1113.0, c4 = 125.0 / 192.0, c5 = -2187.0 / 6784.0,
+                 c6 = 11.0 / 84.0;
+    const double b1 = h * c1, b3 = h * c3, b4 = h * c4, b5 = h * c5, b6 = h * c6;
+    const double e1 = h * (c1 - 5179.0 / 57600.0), e3 = h * (c3 - 7571.0 / 16695.0),
+                 e4 = h * (c4 - 393.0 / 640.0), e5 = h * (c5 - -92097.0 / 339200.0),
+                 e6 = h * (c6 - 187.0 / 2100.0), e7 = h * (-1.0 / 40.0);
+    for (int i = 0; i < n; ++i) y[i] = x[i] + a21 * k1[i];
+    f(y, k2);
+    for (int i = 0; i < n; ++i) y[i] = x[i] + a31 * k1[i] + a32 * k2[i];
+    f(y, k3);
+    for (int i = 0; i < n; ++i) y[i] = x[i] + a41 * k1[i] + a42 * k2[i] + a43 * k3[i];
+    f(y, k4);
+    for (int i = 0; i < n; ++i) y[i] = x[i] + a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i];
+    f(y, k5);
+    for (int i = 0; i < n; ++i)
+      y[i] = x[i] + a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i];
+    f(y, k6);
+    for (int i = 0; i < n; ++i)
+      xn[i] = x[i] + b1 * k1[i] + b3 * k3[i] + b4 * k4[i] + b5 * k5[i] + b6 * k6[i];
+    f(xn, k7);
+    double err = 0.0;
+    const double ah = std::abs(h);
+    for (int i = 0; i < n; ++i) {
+      const double e = e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] + e7 * k7[i];
+      err = std::max(err, std::abs(e) / (atol + rtol * (std::abs(x[i]) + ah * std::abs(k1[i]))));
+    }
+    if (err > 1.0) {
+      h *= std::max(0.9 * std::pow(err, -1.0 / 3.0), 0.2);
+      return false;
+    }
+    for (int i = 0; i < n; ++i) {
+      x[i] = xn[i];
+      k1[i] = k7[i];
+    }
+    t += h;
+    if (err < 0.5) {
+      err = std::max(std::pow(5.0, -5.0), err);
+      h *= 0.9 * std::pow(err, -1.0 / 5.0);
+    }
+    return true;
+  }
+  // Starts again from a new state (the next trial re-evaluates k1).
+  void reset() { first = true; }
+};
 
 }  // namespace lumbricus_baseline

@@ -12,7 +12,7 @@ namespace lumbricus_bench {
 namespace {
 
 // Aborts unless the library and the baseline agree to 1e-12 (relative, max norm) after 1000 rk4
-// steps from the busy state.
+// steps from the busy state, and to 1e-6 after 200 controlled dopri5 steps.
 template <class Model, class Baseline>
 void check_baseline(const char* name) {
   const Model m(vehicle());
@@ -33,11 +33,29 @@ void check_baseline(const char* name) {
     scale = std::max(scale, std::abs(x(i)));
     diff = std::max(diff, std::abs(x(i) - xb[i]));
   }
+  // The controlled dopri5s: 200 accepted steps at rtol = atol = 1e-8 from the busy state. The
+  // derivatives differ in the last bits (the rk4 check above), so the step sizes drift apart by
+  // round-off: the same steps to 1e-6 of the time, the same states to 1e-6.
+  auto xc = busy_state<Model>();
+  double xcb[Baseline::n];
+  for (int i = 0; i < Baseline::n; ++i) xcb[i] = xc(i);
+  auto ctrl = steppers::make_controlled<steppers::dopri5<Model>>(1e-8, 1e-8);
+  lumbricus_baseline::Dopri5<Baseline> cb{1e-8, 1e-8};
+  double t = 0.0, h = kStep, tb = 0.0, hb = kStep;
+  for (int k = 0; k < 200; ++k) {
+    while (ctrl.try_step(std::ref(sys), xc, t, h) != boost::numeric::odeint::success) {
+    }
+    while (!cb.try_step(b, xcb, tb, hb)) {
+    }
+  }
+  double cscale = 0.0, cdiff = std::abs(t - tb) / t;
+  for (int i = 0; i < Baseline::n; ++i) cscale = std::max(cscale, std::abs(xc(i)));
+  for (int i = 0; i < Baseline::n; ++i) cdiff = std::max(cdiff, std::abs(xc(i) - xcb[i]) / cscale);
   std::printf(
-      "baseline check %-12s: max |library - baseline| / max |x| = %.2e after 1000 rk4 "
-      "steps (limit 1e-12)\n",
-      name, diff / scale);
-  if (!(diff <= 1e-12 * scale)) {
+      "baseline check %-12s: max |library - baseline| / max |x| = %.2e after 1000 rk4 steps "
+      "(limit 1e-12), %.2e after 200 controlled dopri5 steps (limit 1e-6)\n",
+      name, diff / scale, cdiff);
+  if (!(diff <= 1e-12 * scale) || !(cdiff <= 1e-6)) {
     std::fprintf(stderr,
                  "lumbricus_benchmarks: the baseline of %s disagrees with the library; "
                  "the comparison would be meaningless\n",
@@ -122,14 +140,18 @@ void print_ratios(const RatioReporter& rep) {
       "1.05):\n");
   for (const char* model :
        {"Surge", "Heave", "SurgeYaw", "Planar", "Vertical", "SixDofEuler", "SixDofQuaternion"}) {
-    for (const char* what : {"derivative", "rk4"}) {
+    for (const char* what : {"derivative", "rk4", "dopri5_controlled"}) {
       const double lib = rep.time(std::string(what) + "/" + model);
       const double base = rep.time(std::string(what) + "_baseline/" + model);
       if (lib < 0 || base < 0) continue;
       std::printf(
-          "  %-10s %-16s library %8.1f ns  baseline %8.1f ns  ratio %.3f%s\n", what, model, lib,
+          "  %-17s %-16s library %8.1f ns  baseline %8.1f ns  ratio %.3f%s\n", what, model, lib,
           base, lib / base,
-          std::string(what) == "rk4" ? (lib / base <= 1.05 ? "  (met)" : "  (MISSED)") : "");
+          std::string(what) == "rk4"
+              ? (lib / base <= 1.05 ? "  (met)" : "  (MISSED)")
+              : (std::string(what) == "dopri5_controlled"
+                     ? (lib / base <= 1.10 ? "  (met, target 1.10)" : "  (MISSED, target 1.10)")
+                     : ""));
     }
   }
   for (const char* model : {"SurgeYaw", "SixDofEuler", "SixDofQuaternion"}) {

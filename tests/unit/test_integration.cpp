@@ -2,6 +2,7 @@
 // reporting, observers, inputs.
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cstdio>
 #include <fstream>
 #include <lumbricus/lumbricus.hpp>
@@ -207,21 +208,65 @@ TEST_CASE("bad arguments to simulate() are refused by name") {
                        doctest::Contains("csv: cannot open"), invalid_parameter);
 }
 
-TEST_CASE("an initial step for adaptive runs with a long observation interval saves rejections") {
+TEST_CASE("the first adaptive trial step comes from the derivative's scale: no wasted trials") {
   SurgeYaw<> m(kVehicle);
   auto sys = make_system(m, Vector4<double>(10, -5, 0, 0));
-  auto a = steppers::make_controlled<steppers::dopri5<SurgeYaw<>>>(1e-10, 1e-10);
-  auto b = steppers::make_controlled<steppers::dopri5<SurgeYaw<>>>(1e-10, 1e-10);
-  const auto ra = simulate(sys, a, SurgeYaw<>::make_state(), 0.0, 60.0, 60.0, NullObserver{});
+  // The paper's circle observed once, at 60 s: the old first trial of 60 s (initial_step = dt)
+  // against the starting step chosen from the derivative (the default): fewer rejected trials
+  // and fewer evaluations.
+  for (double tol : {1e-3, 1e-10}) {
+    auto a = steppers::make_controlled<steppers::dopri5<SurgeYaw<>>>(tol, tol);
+    auto b = steppers::make_controlled<steppers::dopri5<SurgeYaw<>>>(tol, tol);
+    CHECK(a.abs_tol() == tol);
+    CHECK(a.rel_tol() == tol);
+    const auto ra = simulate(sys, a, SurgeYaw<>::make_state(), 0.0, 60.0, 60.0, NullObserver{});
+    SimulationOptions o;
+    o.initial_step = 60.0;
+    const auto rb = simulate(sys, b, SurgeYaw<>::make_state(), 0.0, 60.0, 60.0, NullObserver{}, o);
+    CHECK(ra.observations == 2);
+    // (today: 34 + 7 against 33 + 12 at 1e-3, 752 + 24 against 751 + 29 at 1e-10: the later
+    // rejections are odeint's step control growing the step.)
+    CHECK(ra.rejected < rb.rejected);
+    CHECK(ra.steps + ra.rejected < rb.steps + rb.rejected);
+    // The first trial itself is accepted.
+    auto c = steppers::make_controlled<steppers::dopri5<SurgeYaw<>>>(tol, tol);
+    auto x = SurgeYaw<>::make_state();
+    double t = 0.0;
+    double h = starting_step(sys, x, 0.0, 60.0, tol, tol, 4);
+    CHECK(h < 60.0);
+    CHECK(c.try_step(std::ref(sys), x, t, h) == boost::numeric::odeint::success);
+    CHECK((ra.state - rb.state).cwiseAbs().maxCoeff() < 1e3 * tol);
+  }
+  // A given initial step is used (and checked).
+  auto c = steppers::make_controlled<steppers::dopri5<SurgeYaw<>>>(1e-10, 1e-10);
   SimulationOptions o;
-  o.initial_step = 1e-2;
-  const auto rb = simulate(sys, b, SurgeYaw<>::make_state(), 0.0, 60.0, 60.0, NullObserver{}, o);
-  CHECK(ra.observations == 2);
-  CHECK(rb.rejected < ra.rejected);
-  CHECK((ra.state - rb.state).cwiseAbs().maxCoeff() < 1e-7);
   o.initial_step = -1;
-  CHECK_THROWS_WITH_AS(simulate(sys, b, SurgeYaw<>::make_state(), 0.0, 1.0, 0.1, NullObserver{}, o),
+  CHECK_THROWS_WITH_AS(simulate(sys, c, SurgeYaw<>::make_state(), 0.0, 1.0, 0.1, NullObserver{}, o),
                        doctest::Contains("initial_step"), invalid_parameter);
+}
+
+TEST_CASE("starting_step: ode45's rule in closed form, and a first trial that is accepted") {
+  using X = std::array<double, 1>;
+  namespace odeint = boost::numeric::odeint;
+  for (double lambda : {1e-2, 1.0, 1e2, 1e4}) {
+    auto decay = [lambda](const X& x, X& dxdt, double) { dxdt[0] = -lambda * x[0]; };
+    for (double rtol : {1e-3, 1e-6, 1e-10}) {
+      // x0 = 1 above the threshold atol / rtol = 1: rh = lambda / (0.8 rtol^(1/5)).
+      const X x0{2.0};
+      const double expected = 0.8 * std::pow(rtol, 0.2) / lambda;
+      const double h = starting_step(decay, x0, 0.0, 1e9, rtol, rtol, 4);
+      CHECK(h == Approx(expected).epsilon(1e-12));
+      CHECK(starting_step(decay, x0, 0.0, 0.25 * h, rtol, rtol, 4) == 0.25 * h);  // h_max caps
+      auto s = steppers::make_controlled<odeint::runge_kutta_dopri5<X>>(rtol, rtol);
+      X x = x0;
+      double t = 0.0, step = h;
+      CHECK(s.try_step(decay, x, t, step) == odeint::success);
+      CHECK(x[0] == Approx(2.0 * std::exp(-lambda * h)).epsilon(10 * rtol));
+    }
+  }
+  // A state at rest with no derivative: the whole interval, not a division by zero.
+  auto rest = [](const X&, X& dxdt, double) { dxdt[0] = 0.0; };
+  CHECK(starting_step(rest, X{0.0}, 0.0, 1.0, 1e-6, 1e-6, 4) == 1.0);
 }
 
 namespace {
@@ -283,4 +328,55 @@ TEST_CASE("the fused rk4 and Euler steppers are odeint's runge_kutta4 and euler 
                                                                 std::ref(sys), x, 0.0, 1.0, 0.01);
   CHECK(n == 100);
   CHECK(x(3) > 0.1);
+}
+
+namespace {
+// The fused dopri5 against odeint's runge_kutta_dopri5: the error-stepper forms, the controlled
+// and the dense-output runs through simulate(), bit for bit.
+template <class Model>
+void check_fused_dopri5_equals_odeint() {
+  using S = typename Model::scalar_type;
+  using X = typename Model::state_type;
+  namespace ode = boost::numeric::odeint;
+  const Model m(kVehicle.cast<S>());
+  Vector6<S> eta, nu;
+  eta << S(0.1), S(-0.2), S(0.3), S(0.1), S(0.2), S(0.3);
+  nu << S(0.5), S(0.1), S(0.05), S(0.1), S(0.05), S(0.2);
+  const X x0 = Model::make_state(eta, nu);
+  auto sys = make_system(m, typename Model::force_type(S(10), S(-5), S(1), S(0.5)));
+  // One error step, in place and out of place.
+  steppers::dopri5<Model> f;
+  steppers::odeint_dopri5<Model> o;
+  X xf = x0, xo = x0, ef, eo, dxf, dxo;
+  sys(x0, dxf, S(0));
+  dxo = dxf;
+  f.do_step(std::ref(sys), xf, dxf, S(0), S(0.05), ef);
+  o.do_step(std::ref(sys), xo, dxo, S(0), S(0.05), eo);
+  CHECK((xf - xo).cwiseAbs().maxCoeff() == S(0));
+  CHECK((dxf - dxo).cwiseAbs().maxCoeff() == S(0));
+  CHECK((ef - eo).cwiseAbs().maxCoeff() == S(0));
+  CHECK(ef.cwiseAbs().maxCoeff() > S(0));  // an error estimate, not zeros
+  // Controlled and dense runs with the same starting step: same steps, same states.
+  const S tol = std::is_same_v<S, float> ? S(1e-5) : S(1e-9);
+  auto cf = steppers::make_controlled<steppers::dopri5<Model>>(tol, tol);
+  auto co = steppers::make_controlled<steppers::odeint_dopri5<Model>>(tol, tol);
+  const auto rf = simulate(sys, cf, x0, S(0), S(5), S(0.5), NullObserver{});
+  const auto ro = simulate(sys, co, x0, S(0), S(5), S(0.5), NullObserver{});
+  CHECK(rf.steps == ro.steps);
+  CHECK(rf.rejected == ro.rejected);
+  CHECK((rf.state - ro.state).cwiseAbs().maxCoeff() == S(0));
+  auto df = steppers::make_dense<steppers::dopri5<Model>>(tol, tol);
+  auto dn = steppers::make_dense<steppers::odeint_dopri5<Model>>(tol, tol);
+  const auto qf = simulate(sys, df, x0, S(0), S(5), S(0.3), NullObserver{});
+  const auto qo = simulate(sys, dn, x0, S(0), S(5), S(0.3), NullObserver{});
+  CHECK(qf.steps == qo.steps);
+  CHECK((qf.state - qo.state).cwiseAbs().maxCoeff() == S(0));
+}
+}  // namespace
+
+TEST_CASE(
+    "the fused dopri5 is odeint's runge_kutta_dopri5 bit for bit (error, controlled, dense)") {
+  check_fused_dopri5_equals_odeint<SurgeYaw<>>();
+  check_fused_dopri5_equals_odeint<SixDof<double, QuaternionAttitude>>();
+  check_fused_dopri5_equals_odeint<SixDof<float>>();
 }

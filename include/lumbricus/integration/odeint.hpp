@@ -9,11 +9,13 @@
 
 #include <limits>
 #include <type_traits>
+#include <utility>
 
 #include <boost/numeric/odeint.hpp>
 #include <boost/numeric/odeint/external/eigen/eigen.hpp>
 
 #include <lumbricus/core/error.hpp>
+#include <lumbricus/integration/fused_dopri5.hpp>
 #include <lumbricus/integration/fused_rk.hpp>
 
 namespace lumbricus {
@@ -37,10 +39,16 @@ using odeint_rk4 = odeint::runge_kutta4<typename Model::state_type, typename Mod
 /// euler.
 template <class Model>
 using euler = fused_euler<typename Model::state_type, typename Model::scalar_type>;
-/// @brief Dormand-Prince 5(4) error stepper (MATLAB's ode45 pair, FSAL).
+/// @brief Dormand-Prince 5(4) error stepper (MATLAB's ode45 pair, FSAL): the fused stepper of
+/// fused_dopri5.hpp, bit for bit odeint's runge_kutta_dopri5 (which still plugs in as
+/// `odeint_dopri5<Model>`).
 template <class Model>
-using dopri5 = odeint::runge_kutta_dopri5<typename Model::state_type, typename Model::scalar_type,
-                                          typename Model::state_type, typename Model::scalar_type>;
+using dopri5 = fused_dopri5<typename Model::state_type, typename Model::scalar_type>;
+/// @brief odeint's own runge_kutta_dopri5 for a model (the reference of the fused dopri5).
+template <class Model>
+using odeint_dopri5 =
+    odeint::runge_kutta_dopri5<typename Model::state_type, typename Model::scalar_type,
+                               typename Model::state_type, typename Model::scalar_type>;
 /// @brief Cash-Karp 5(4) error stepper.
 template <class Model>
 using cash_karp54 =
@@ -86,20 +94,52 @@ void check_tolerances(const Scalar& abs_tol, const Scalar& rel_tol) {
             ", which a step can reach (got " + detail::to_string_value(rel_tol) + ")");
 }
 
+/// @brief An adaptive odeint stepper (controlled or dense output) that keeps its error
+/// tolerances at hand: what make_controlled and make_dense return. It is the odeint stepper
+/// `Base` (same category, same steps); simulate() reads the tolerances to choose the first
+/// trial step from the derivative's scale (starting_step(), integration/starting_step.hpp).
+/// @tparam Base the odeint controlled or dense-output stepper
+/// @tparam ErrorStepper the error stepper inside it (for its error order)
+template <class Base, class ErrorStepper>
+class adaptive_stepper : public Base {
+ public:
+  /// @brief The scalar type of the tolerances.
+  using tolerance_type = typename ErrorStepper::value_type;
+  /// @brief The order of the error estimate (4 for dopri5 and cash-karp, 7 for fehlberg78).
+  static constexpr unsigned short error_order = ErrorStepper::error_order_value;
+  /// @brief Wraps `base`, made with the tolerances abs_tol and rel_tol (checked by the caller).
+  adaptive_stepper(Base base, const tolerance_type& abs_tol, const tolerance_type& rel_tol)
+      : Base(std::move(base)), abs_tol_(abs_tol), rel_tol_(rel_tol) {}
+  /// @brief The absolute error tolerance (state units).
+  [[nodiscard]] const tolerance_type& abs_tol() const noexcept { return abs_tol_; }
+  /// @brief The relative error tolerance (dimensionless).
+  [[nodiscard]] const tolerance_type& rel_tol() const noexcept { return rel_tol_; }
+
+ private:
+  tolerance_type abs_tol_;
+  tolerance_type rel_tol_;
+};
+
 /// @brief An adaptive (controlled) stepper from an error stepper, with absolute and relative
-/// tolerances (odeint's make_controlled).
+/// tolerances (odeint's make_controlled; the result also keeps the tolerances, see
+/// adaptive_stepper).
 /// @throws invalid_parameter naming "abs_tol" or "rel_tol" (see check_tolerances)
 template <class ErrorStepper, class Scalar>
 auto make_controlled(const Scalar& abs_tol, const Scalar& rel_tol, const ErrorStepper& s = {}) {
   check_tolerances(abs_tol, rel_tol);
-  return odeint::make_controlled(abs_tol, rel_tol, s);
+  using Base = decltype(odeint::make_controlled(abs_tol, rel_tol, s));
+  return adaptive_stepper<Base, ErrorStepper>(odeint::make_controlled(abs_tol, rel_tol, s), abs_tol,
+                                              rel_tol);
 }
-/// @brief A dense-output stepper from an error stepper (odeint's make_dense_output).
+/// @brief A dense-output stepper from an error stepper (odeint's make_dense_output; the result
+/// also keeps the tolerances, see adaptive_stepper).
 /// @throws invalid_parameter naming "abs_tol" or "rel_tol" (see check_tolerances)
 template <class ErrorStepper, class Scalar>
 auto make_dense(const Scalar& abs_tol, const Scalar& rel_tol, const ErrorStepper& s = {}) {
   check_tolerances(abs_tol, rel_tol);
-  return odeint::make_dense_output(abs_tol, rel_tol, s);
+  using Base = decltype(odeint::make_dense_output(abs_tol, rel_tol, s));
+  return adaptive_stepper<Base, ErrorStepper>(odeint::make_dense_output(abs_tol, rel_tol, s),
+                                              abs_tol, rel_tol);
 }
 }  // namespace steppers
 }  // namespace lumbricus

@@ -12,6 +12,7 @@
 
 #include <lumbricus/core/error.hpp>
 #include <lumbricus/integration/odeint.hpp>
+#include <lumbricus/integration/starting_step.hpp>
 #include <lumbricus/integration/system.hpp>
 
 namespace lumbricus {
@@ -32,9 +33,10 @@ struct SimulationOptions {
   std::size_t max_rejections = 500;
   /// Quaternion drift from unit norm after which the state is renormalised.
   double normalize_tolerance = 1e-12;
-  /// First trial step of the adaptive (controlled, dense-output) steppers [s]; 0 = the
-  /// observation interval dt. A long dt with a tight tolerance otherwise starts with a run
-  /// of rejected trials.
+  /// First trial step of the adaptive (controlled, dense-output) steppers [s], at most dt;
+  /// 0 = chosen from the derivative's scale and the tolerances (starting_step(), the rule of
+  /// ode45 and solve_ivp) for the steppers of make_controlled / make_dense, and the
+  /// observation interval dt for other adaptive steppers (which do not say their tolerances).
   double initial_step = 0.0;
   /// Most accepted integrator steps of one run, and most observation intervals (t1 - t0) / dt
   /// (every run has a bounded amount of work). A fixed-step run that needs more is refused
@@ -79,6 +81,33 @@ std::string describe_state(const State& x, double t) {
   return out + "]";
 }
 
+/// The first trial step of an adaptive run: options.initial_step (at most dt) when given, else
+/// starting_step() for a stepper that keeps its tolerances (make_controlled / make_dense), not
+/// below 10 min_relative_step max(|t0|, dt), else dt. Plain steppers ignore it.
+template <class System, class Stepper, class State, class Scalar>
+Scalar first_trial_step(System& system, const Stepper& stepper, const State& x0, const Scalar& t0,
+                        const Scalar& dt, const SimulationOptions& options) {
+  if (options.initial_step > 0.0)
+    return options.initial_step < value_of(dt) ? Scalar(options.initial_step) : dt;
+  using S = typename boost::numeric::odeint::unwrap_reference<Stepper>::type;
+  if constexpr (!is_category_v<S, boost::numeric::odeint::stepper_tag> && requires(const S& s) {
+                  s.abs_tol();
+                  s.rel_tol();
+                  S::error_order;
+                }) {
+    const S& s = stepper;
+    const Scalar h = starting_step(system, x0, t0, dt, value_of(s.abs_tol()), value_of(s.rel_tol()),
+                                   S::error_order);
+    // Not below the smallest step the run allows (an absolute tolerance near zero at a state
+    // near zero asks for a vanishing step): the step control shrinks it further if it must.
+    const double floor =
+        10.0 * options.min_relative_step * std::max(std::abs(value_of(t0)), value_of(dt));
+    return value_of(h) >= floor ? h : (floor < value_of(dt) ? Scalar(floor) : dt);
+  } else {
+    return dt;
+  }
+}
+
 /// Checks simulate()'s arguments and options; returns the number of observation intervals.
 template <class Scalar>
 long long checked_intervals(const Scalar& t0, const Scalar& t1, const Scalar& dt,
@@ -90,7 +119,8 @@ long long checked_intervals(const Scalar& t0, const Scalar& t1, const Scalar& dt
   require_finite(t1v, "t1");
   if (!(t1v >= t0v)) throw invalid_parameter("t1", "must not be before t0");
   if (!(options.initial_step >= 0.0) || !std::isfinite(options.initial_step))
-    throw invalid_parameter("initial_step", "must be >= 0 and finite (0: use dt)");
+    throw invalid_parameter("initial_step",
+                            "must be >= 0 and finite (0: chosen from the derivative)");
   require_non_negative(options.normalize_tolerance, "normalize_tolerance");
   if (options.max_steps < 1) throw invalid_parameter("max_steps", "must be at least 1");
   if (!(options.min_relative_step >= 0.0 && options.min_relative_step < 1e-3))
@@ -158,8 +188,6 @@ simulate(System& system, Stepper& stepper, typename std::decay_t<System>::state_
   using Model = std::decay_t<decltype(system.model())>;
   const long long n_obs = detail::checked_intervals(t0, t1, dt, options);
   const double dtv = detail::value_of(dt);
-  const Scalar first_step =
-      options.initial_step > 0.0 && options.initial_step < dtv ? Scalar(options.initial_step) : dt;
   SimulationResult<State, Scalar> res{x0, t0};
   State& x = res.state;
   Scalar& t = res.time;
@@ -191,6 +219,7 @@ simulate(System& system, Stepper& stepper, typename std::decay_t<System>::state_
   try {
     Model::check(x, detail::value_of(t));
     observe(x, t);
+    const Scalar first_step = detail::first_trial_step(system, stepper, x, t, dt, options);
     if constexpr (detail::is_category_v<Stepper, odeint::dense_output_stepper_tag>) {
       stepper.initialize(x, t, first_step);
       for (long long k = 1; k <= n_obs; ++k) {

@@ -1,0 +1,197 @@
+#pragma once
+/// @file
+/// @brief A fused Dormand-Prince 5(4) error stepper for fixed-size Eigen states: the stage sums
+/// and the error estimate as plain loops over the state, the system call inlined, no algebra
+/// dispatch. It is an odeint error stepper with the FSAL property (odeint's
+/// explicit_error_stepper_fsal_base gives it every do_step form), so odeint's
+/// controlled_runge_kutta and dense_output_runge_kutta wrap it unchanged: make_controlled and
+/// make_dense (integration/odeint.hpp) take it, and `steppers::dopri5` is this stepper.
+///
+/// Results are those of odeint's `runge_kutta_dopri5` bit for bit (for finite states): the
+/// coefficients are the same rationals rounded the same way, every stage sum, the error
+/// estimate and the dense output run in odeint's order.
+
+#include <type_traits>
+
+#include <Eigen/Core>
+#include <boost/numeric/odeint/algebra/algebra_dispatcher.hpp>
+#include <boost/numeric/odeint/algebra/operations_dispatcher.hpp>
+#include <boost/numeric/odeint/stepper/base/explicit_error_stepper_fsal_base.hpp>
+#include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
+#include <boost/numeric/odeint/stepper/dense_output_runge_kutta.hpp>
+#include <boost/numeric/odeint/stepper/generation/make_controlled.hpp>
+#include <boost/numeric/odeint/stepper/generation/make_dense_output.hpp>
+#include <boost/numeric/odeint/util/resizer.hpp>
+#include <boost/numeric/odeint/util/unwrap_reference.hpp>
+
+namespace lumbricus {
+namespace steppers {
+
+/// @brief The fused Dormand-Prince 5(4) error stepper (FSAL; odeint's ErrorStepper concept),
+/// bit for bit odeint's runge_kutta_dopri5; see the file comment. Allocation-free; the last
+/// step's stages are kept for the dense output.
+/// @tparam State a fixed-size Eigen vector (the model's state_type)
+/// @tparam Value the scalar type (double, float or an autodiff scalar)
+/// @tparam Deriv the derivative type (State)
+/// @tparam Time the time type (Value)
+template <class State, class Value = double, class Deriv = State, class Time = Value>
+class fused_dopri5
+    : public boost::numeric::odeint::explicit_error_stepper_fsal_base<
+          fused_dopri5<State, Value, Deriv, Time>, 5, 5, 4, State, Value, Deriv, Time,
+          typename boost::numeric::odeint::algebra_dispatcher<State>::algebra_type,
+          typename boost::numeric::odeint::operations_dispatcher<State>::operations_type,
+          boost::numeric::odeint::initially_resizer> {
+  static_assert(std::is_base_of_v<Eigen::MatrixBase<State>, State> &&
+                    int(State::SizeAtCompileTime) != int(Eigen::Dynamic),
+                "fused_dopri5 needs a fixed-size Eigen state (a model's state_type); use "
+                "odeint's runge_kutta_dopri5 for other state types");
+
+ public:
+  /// @brief The odeint base (every do_step form, algebra, orders).
+  using stepper_base_type = boost::numeric::odeint::explicit_error_stepper_fsal_base<
+      fused_dopri5<State, Value, Deriv, Time>, 5, 5, 4, State, Value, Deriv, Time,
+      typename boost::numeric::odeint::algebra_dispatcher<State>::algebra_type,
+      typename boost::numeric::odeint::operations_dispatcher<State>::operations_type,
+      boost::numeric::odeint::initially_resizer>;
+  /// @brief odeint: the state type.
+  using state_type = State;
+  /// @brief odeint: the scalar type.
+  using value_type = Value;
+  /// @brief odeint: the derivative type.
+  using deriv_type = Deriv;
+  /// @brief odeint: the time type.
+  using time_type = Time;
+
+  /// @brief One step of dt [s] from (t, in) with dxdt_in = f(t, in) into out, and dxdt_out =
+  /// f(t + dt, out) (FSAL); in and out, dxdt_in and dxdt_out may be the same objects.
+  template <class System, class StateIn, class DerivIn, class StateOut, class DerivOut>
+  void do_step_impl(System system, const StateIn& in, const DerivIn& dxdt_in, time_type t,
+                    StateOut& out, DerivOut& dxdt_out, time_type dt) {
+    const deriv_type k1 = dxdt_in;
+    stages(system, in, k1, t, out, dt);
+    call(system, out, dxdt_out, t + dt);
+  }
+
+  /// @brief do_step_impl with the error estimate xerr (the difference of the 5th and 4th
+  /// order solutions).
+  template <class System, class StateIn, class DerivIn, class StateOut, class DerivOut, class Err>
+  void do_step_impl(System system, const StateIn& in, const DerivIn& dxdt_in, time_type t,
+                    StateOut& out, DerivOut& dxdt_out, time_type dt, Err& xerr) {
+    const deriv_type k1 = dxdt_in;
+    stages(system, in, k1, t, out, dt);
+    call(system, out, dxdt_out, t + dt);
+    const Value c1 = q(35, 384), c3 = q(500, 1113), c4 = q(125, 192), c5 = q(-2187, 6784),
+                c6 = q(11, 84);
+    const Value e1 = dt * (c1 - q(5179, 57600)), e3 = dt * (c3 - q(7571, 16695)),
+                e4 = dt * (c4 - q(393, 640)), e5 = dt * (c5 - q(-92097, 339200)),
+                e6 = dt * (c6 - q(187, 2100)), e7 = dt * q(-1, 40);
+    for (int e = 0; e < n; ++e)
+      xerr(e) =
+          e1 * k1(e) + e3 * k3_(e) + e4 * k4_(e) + e5 * k5_(e) + e6 * k6_(e) + e7 * dxdt_out(e);
+  }
+
+  /// @brief Dense output at t in [t_old, t_new] of the last step (Hairer, Norsett, Wanner,
+  /// Solving ODEs I, p. 191-192), from its start (x_old, deriv_old) and its end derivative.
+  template <class StateOut, class StateIn1, class DerivIn1, class StateIn2, class DerivIn2>
+  void calc_state(time_type t, StateOut& x, const StateIn1& x_old, const DerivIn1& deriv_old,
+                  time_type t_old, const StateIn2& /*x_new*/, const DerivIn2& deriv_new,
+                  time_type t_new) const {
+    const Value b1 = q(35, 384), b3 = q(500, 1113), b4 = q(125, 192), b5 = q(-2187, 6784),
+                b6 = q(11, 84);
+    const time_type dt = (t_new - t_old);
+    const Value theta = (t - t_old) / dt;
+    const Value X1 =
+        Value(5) * (Value(2558722523LL) - Value(31403016) * theta) / Value(11282082432LL);
+    const Value X3 =
+        Value(100) * (Value(882725551) - Value(15701508) * theta) / Value(32700410799LL);
+    const Value X4 = Value(25) * (Value(443332067) - Value(31403016) * theta) / Value(1880347072LL);
+    const Value X5 =
+        Value(32805) * (Value(23143187) - Value(3489224) * theta) / Value(199316789632LL);
+    const Value X6 = Value(55) * (Value(29972135) - Value(7076736) * theta) / Value(822651844);
+    const Value X7 = Value(10) * (Value(7414447) - Value(829305) * theta) / Value(29380423);
+    const Value theta_m_1 = theta - Value(1);
+    const Value theta_sq = theta * theta;
+    const Value A = theta_sq * (Value(3) - Value(2) * theta);
+    const Value B = theta_sq * theta_m_1;
+    const Value C = theta_sq * theta_m_1 * theta_m_1;
+    const Value D = theta * theta_m_1 * theta_m_1;
+    const Value w1 = dt * (A * b1 - C * X1 + D), w3 = dt * (A * b3 + C * X3),
+                w4 = dt * (A * b4 - C * X4), w5 = dt * (A * b5 + C * X5),
+                w6 = dt * (A * b6 - C * X6), w7 = dt * (B + C * X7);
+    for (int e = 0; e < n; ++e)
+      x(e) = x_old(e) + w1 * deriv_old(e) + w3 * k3_(e) + w4 * k4_(e) + w5 * k5_(e) + w6 * k6_(e) +
+             w7 * deriv_new(e);
+  }
+
+  /// @brief odeint: the base's buffers only (the stages are fixed-size members).
+  template <class StateIn>
+  void adjust_size(const StateIn& x) {
+    stepper_base_type::adjust_size(x);
+  }
+
+ private:
+  static constexpr int n = int(State::SizeAtCompileTime);
+
+  static Value q(long long num, long long den) { return Value(num) / Value(den); }
+
+  template <class System, class X, class D>
+  [[gnu::always_inline]] static inline void call(System& system, const X& x, D& dxdt,
+                                                 const time_type& t) {
+    typename boost::numeric::odeint::unwrap_reference<System>::type& sys = system;
+    sys(x, dxdt, t);
+  }
+
+  // The six stages and the 5th-order solution into out (out may be in: read element-wise
+  // before it is written).
+  template <class System, class StateIn, class StateOut>
+  void stages(System& system, const StateIn& in, const deriv_type& k1, const time_type& t,
+              StateOut& out, const time_type& dt) {
+    const Value a21 = dt * q(1, 5);
+    const Value a31 = dt * q(3, 40), a32 = dt * q(9, 40);
+    const Value a41 = dt * q(44, 45), a42 = dt * q(-56, 15), a43 = dt * q(32, 9);
+    const Value a51 = dt * q(19372, 6561), a52 = dt * q(-25360, 2187), a53 = dt * q(64448, 6561),
+                a54 = dt * q(-212, 729);
+    const Value a61 = dt * q(9017, 3168), a62 = dt * q(-355, 33), a63 = dt * q(46732, 5247),
+                a64 = dt * q(49, 176), a65 = dt * q(-5103, 18656);
+    const Value c1 = dt * q(35, 384), c3 = dt * q(500, 1113), c4 = dt * q(125, 192),
+                c5 = dt * q(-2187, 6784), c6 = dt * q(11, 84);
+    state_type y;
+    for (int e = 0; e < n; ++e) y(e) = in(e) + a21 * k1(e);
+    call(system, y, k2_, t + dt * q(1, 5));
+    for (int e = 0; e < n; ++e) y(e) = in(e) + a31 * k1(e) + a32 * k2_(e);
+    call(system, y, k3_, t + dt * q(3, 10));
+    for (int e = 0; e < n; ++e) y(e) = in(e) + a41 * k1(e) + a42 * k2_(e) + a43 * k3_(e);
+    call(system, y, k4_, t + dt * q(4, 5));
+    for (int e = 0; e < n; ++e)
+      y(e) = in(e) + a51 * k1(e) + a52 * k2_(e) + a53 * k3_(e) + a54 * k4_(e);
+    call(system, y, k5_, t + dt * q(8, 9));
+    for (int e = 0; e < n; ++e)
+      y(e) = in(e) + a61 * k1(e) + a62 * k2_(e) + a63 * k3_(e) + a64 * k4_(e) + a65 * k5_(e);
+    call(system, y, k6_, t + dt);
+    for (int e = 0; e < n; ++e)
+      out(e) = in(e) + c1 * k1(e) + c3 * k3_(e) + c4 * k4_(e) + c5 * k5_(e) + c6 * k6_(e);
+  }
+
+  deriv_type k2_ = deriv_type::Zero(), k3_ = deriv_type::Zero(), k4_ = deriv_type::Zero(),
+             k5_ = deriv_type::Zero(), k6_ = deriv_type::Zero();
+};
+
+}  // namespace steppers
+}  // namespace lumbricus
+
+namespace boost::numeric::odeint {
+/// @brief odeint's make_controlled for the fused dopri5: controlled_runge_kutta.
+template <class State, class Value, class Deriv, class Time>
+struct get_controller<lumbricus::steppers::fused_dopri5<State, Value, Deriv, Time>> {
+  /// @brief The controlled stepper type.
+  using type = controlled_runge_kutta<lumbricus::steppers::fused_dopri5<State, Value, Deriv, Time>>;
+};
+/// @brief odeint's make_dense_output for the fused dopri5: dense_output_runge_kutta of the
+/// controlled stepper.
+template <class State, class Value, class Deriv, class Time>
+struct get_dense_output<lumbricus::steppers::fused_dopri5<State, Value, Deriv, Time>> {
+  /// @brief The dense-output stepper type.
+  using type = dense_output_runge_kutta<
+      controlled_runge_kutta<lumbricus::steppers::fused_dopri5<State, Value, Deriv, Time>>>;
+};
+}  // namespace boost::numeric::odeint
