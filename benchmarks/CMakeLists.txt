@@ -27,3 +27,12 @@ target_link_libraries(lumbricus_benchmarks PRIVATE lumbricus_benchmark_options)
 
 add_executable(lumbricus_circle circle.cpp)
 target_link_libraries(lumbricus_circle PRIVATE lumbricus_benchmark_options)
+
+# With the tests: the suite's start-up checks (every hand-written baseline agrees with the
+# library, rk4 and controlled dopri5; the sizeof table; the circle manoeuvre), no timing.
+if(LUMBRICUS_BUILD_TESTS)
+  add_test(NAME "benchmarks: start-up checks (baselines agree with the library)"
+           COMMAND lumbricus_benchmarks --benchmark_filter=^$)
+  set_tests_properties("benchmarks: start-up checks (baselines agree with the library)"
+                       PROPERTIES FAIL_REGULAR_EXPRESSION "disagrees")
+endif()

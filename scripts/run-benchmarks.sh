@@ -5,8 +5,10 @@
 # peer script says so and compares with SciPy only.
 # Usage: scripts/run-benchmarks.sh [build-dir] [extra Google Benchmark flags...]
 #   LUMBRICUS_BENCH_REPETITIONS (default 5): repetitions, interleaved, medians reported.
+#   LUMBRICUS_UPDATE_DOCS (default 1): splice the peers table of this run into README.md and
+#     docs/performance.md (scripts/update-performance-docs.py); 0 leaves them alone.
 # Outputs: the console tables, <build-dir>/benchmarks.json (Google Benchmark JSON),
-#          <build-dir>/peers.txt.
+#          <build-dir>/peers.txt, <build-dir>/peers.md (the table the docs show).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$root/build-bench}"
@@ -31,4 +33,7 @@ echo "== peers (circle manoeuvre)"
 py=/usr/bin/python3
 [ -x "$py" ] || py=python3
 "$py" "$root/benchmarks/peers/run_peers.py" "$build/benchmarks/lumbricus_circle" \
-  | tee "$build/peers.txt"
+  --markdown "$build/peers.md" | tee "$build/peers.txt"
+if [ "${LUMBRICUS_UPDATE_DOCS:-1}" = 1 ]; then
+  "$py" "$root/scripts/update-performance-docs.py" "$build/peers.md" "$root"
+fi

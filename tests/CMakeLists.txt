@@ -293,6 +293,15 @@ if(DOXYGEN_FOUND AND NOT LUMBRICUS_SANITIZE)
                        FAIL_REGULAR_EXPRESSION "warning:|error:")
 endif()
 
+# README.md and docs/performance.md show the one peers table that scripts/run-benchmarks.sh
+# generates (scripts/update-performance-docs.py --check: both blocks present and equal).
+find_program(LUMBRICUS_PYTHON3 NAMES python3)
+if(LUMBRICUS_PYTHON3)
+  add_test(NAME "docs: README and performance.md show the same generated peers table"
+           COMMAND ${LUMBRICUS_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/update-performance-docs.py
+                   --check ${PROJECT_SOURCE_DIR})
+endif()
+
 # The floors of the house: every header includes only its own floor or below (layering.sh).
 add_test(NAME "layering: every header includes only its own floor or below"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/layering.sh ${PROJECT_SOURCE_DIR}/include)

@@ -14,11 +14,15 @@ max_i e_i <= 100 rtol: the global error of 60 s of circling is a few local toler
 radian turned, and the psi error makes the position error (observed: about 2 rtol at 1e-3,
 0.5 rtol at 1e-10; the errors are printed).
 
-Usage: run_peers.py path/to/lumbricus_circle [--no-octave] [--json]
+Usage: run_peers.py path/to/lumbricus_circle [--no-octave] [--json] [--markdown PATH]
+  --markdown PATH  also writes the table as Markdown: the one table that README.md and
+                   docs/performance.md show (scripts/update-performance-docs.py splices it in).
 Exit status: 0 if every solver that ran agrees, 1 otherwise.
 """
 import json
 import math
+import os
+import platform
 import shutil
 import statistics
 import subprocess
@@ -52,7 +56,10 @@ def run_scipy(c, rtol, atol):
         sol = solve_ivp(f, (0.0, c["t1"]), [0.0] * 5, method="RK45", rtol=rtol, atol=atol)
         times.append(time.process_time() - t0)
     assert sol.success, sol.message
-    return statistics.median(times), list(sol.y[:, -1]), len(sol.t) - 1
+    accepted = len(sol.t) - 1
+    # RK45: 2 evaluations to start (f0 and the starting-step probe), 6 per trial step.
+    rejected = (sol.nfev - 2) // 6 - accepted
+    return statistics.median(times), list(sol.y[:, -1]), accepted, rejected
 
 
 def run_octave(c, rtol, atol):
@@ -65,11 +72,61 @@ def run_octave(c, rtol, atol):
                                           "F_R", "t1")]
     args += [repr(rtol), repr(atol), str(reps)]
     out = subprocess.run(args, check=True, capture_output=True, text=True).stdout.split()
-    return float(out[0]), [float(v) for v in out[1:6]], int(out[6])
+    return float(out[0]), [float(v) for v in out[1:6]], int(out[6]), None
 
 
 def error(state, ref):
     return max(abs(a - b) / max(1.0, abs(b)) for a, b in zip(state, ref))
+
+
+def cpu_model():
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown CPU"
+
+
+def markdown_table(rows, octave_ran):
+    """The peers table (Markdown), one row per tolerance: lumbricus, SciPy, Octave."""
+    by_tol = {}
+    for r in rows:
+        by_tol.setdefault(r["rtol"], {})[r["solver"]] = r
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    out = [f"Circle manoeuvre (60 s, SurgeYaw, F_L = 10 N, F_R = -5 N, from rest), CPU time per "
+           f"manoeuvre, one run of `scripts/run-benchmarks.sh` on {os.cpu_count()} x "
+           f"{cpu_model()} (load {load:.1f}); in parentheses the accepted steps and the rejected "
+           f"trials (Octave: output points, its rejections are not reported); targets (#16): "
+           f"lumbricus >= 250x SciPy and >= 3000x Octave.", "",
+           "| tolerance | lumbricus dopri5 | SciPy RK45 | SciPy / lumbricus | Octave ode45 "
+           "| Octave / lumbricus | max error vs reference |",
+           "|---|---|---|---|---|---|---|"]
+
+    def steps(r):
+        return f"{r['steps']}" + ("" if r["rejected"] is None else f" + {r['rejected']}")
+
+    def t(r):
+        s = r["seconds"]
+        return f"{s * 1e6:.1f} us" if s < 1e-3 else f"{s * 1e3:.2f} ms"
+
+    for rtol in sorted(by_tol, reverse=True):
+        runs = by_tol[rtol]
+        lum = runs["lumbricus dopri5"]
+        sp = runs.get("SciPy RK45")
+        oc = runs.get("Octave ode45")
+        cells = [f"rtol {rtol:g}", f"{t(lum)} ({steps(lum)})"]
+        for peer, target in ((sp, 250), (oc, 3000)):
+            if peer is None:
+                cells += ["not run" if peer is oc and not octave_ran else "n/a", ""]
+            else:
+                ratio = peer["ratio_vs_lumbricus"]
+                cells += [f"{t(peer)} ({steps(peer)})",
+                          f"{ratio:.0f}x ({'met' if ratio >= target else 'missed'})"]
+        cells.append(f"{max(r['error_vs_reference'] for r in runs.values()):.1e}")
+        out.append("| " + " | ".join(cells) + " |")
+    return "\n".join(out) + "\n"
 
 
 def main():
@@ -94,7 +151,7 @@ def main():
         rtol, atol = run["rtol"], run["atol"]
         limit = 100 * rtol
         lum_t = run["seconds"]
-        results = [("lumbricus dopri5", lum_t, run["state"], run["steps"])]
+        results = [("lumbricus dopri5", lum_t, run["state"], run["steps"], run["rejected"])]
         results.append(("SciPy RK45",) + run_scipy(c, rtol, atol))
         if use_octave:
             o = run_octave(c, rtol, atol)
@@ -104,7 +161,7 @@ def main():
               f"tight <= {limit:g})")
         print(f"  {'solver':<18} {'cpu/run':>12} {'steps':>6} {'vs lumbricus':>13} "
               f"{'err vs ref':>11} {'err vs lum':>11}  final [x y psi u r]")
-        for name, t, state, steps in results:
+        for name, t, state, steps, rejected in results:
             e_ref = error(state, ref)
             e_lum = error(state, run["state"])
             agree = e_ref <= limit
@@ -114,15 +171,19 @@ def main():
                   f"{e_lum:>11.2e}  [{', '.join(f'{v:.9f}' for v in state)}]"
                   f"{'' if agree else '  DISAGREES'}")
             rows.append({"rtol": rtol, "solver": name, "seconds": t, "steps": steps,
+                         "rejected": rejected,
                          "ratio_vs_lumbricus": ratio, "error_vs_reference": e_ref,
                          "state": state})
-        for name, t, _, _ in results[1:]:
+        for name, t, _, _, _ in results[1:]:
             target = 100 if name.startswith("SciPy") else 1000
             met = t / lum_t >= target
             print(f"  target: lumbricus >= {target}x faster than {name}: "
                   f"{t / lum_t:.0f}x ({'met' if met else 'MISSED'})")
     if "--json" in sys.argv:
         print(json.dumps(rows))
+    if "--markdown" in sys.argv:
+        path = sys.argv[sys.argv.index("--markdown") + 1]
+        Path(path).write_text(markdown_table(rows, use_octave))
     print("\nall solvers agree" if ok else "\nSOME SOLVER DISAGREES")
     return 0 if ok else 1
 
