@@ -60,6 +60,10 @@ target_include_directories(lumbricus_python PRIVATE ${src})
 target_link_libraries(lumbricus_python PRIVATE lumbricus::lumbricus lumbricus_warnings
                       Threads::Threads)
 target_compile_options(lumbricus_python PRIVATE -O2)
+# The sweeps (turning and locomotion maps, trim) at -O3 like the C++ Release build: at -O2 the
+# 41 x 41 map from Python was 1.10-1.15x the same map in C++ (python/benchmarks).
+set_source_files_properties(${gen}/analysis_0.cpp ${gen}/analysis_1.cpp PROPERTIES
+                            COMPILE_OPTIONS -O3)
 if(TARGET lumbricus_json)  # Vehicle.from_json_file / to_json_file (data/vehicles/*.json)
   target_link_libraries(lumbricus_python PRIVATE lumbricus::json)
   target_compile_definitions(lumbricus_python PRIVATE LUMBRICUS_PY_JSON=1)
