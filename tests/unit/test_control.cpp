@@ -476,7 +476,7 @@ TEST_CASE("make_autopilot: every controllable channel, placed on the trim at the
   meas.nu(0) = 0.3;
   a.reset(meas);
   const Vector6<double> tau = a.update(meas, control::Setpoint{0.3, 0.0, 0.0, 0.0}, 0.1);
-  CHECK(tau(0) == doctest::Approx(kVehicle.damping().force(meas.nu)(0)).epsilon(1e-12));
+  CHECK(tau(0) == doctest::Approx(kVehicle.damping().term(meas.nu)(0)).epsilon(1e-12));
   CHECK(std::abs(tau(5)) < 1e-12);
   // The allocator delivers that load exactly (within the limits).
   const auto r = alloc.allocate(tau);

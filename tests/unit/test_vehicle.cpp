@@ -136,7 +136,7 @@ TEST_CASE("general Coriolis formula reproduces the paper's expanded inertial ter
     CHECK(crb(0) == Approx(m * (q * w - r * vv)));  // ma_x = m(u_dot - r v + q w)
     CHECK(crb(1) == Approx(m * (r * u - p * w)));   // ma_y = m(v_dot + r u - p w)
     CHECK(crb(2) == Approx(m * (p * vv - q * u)));  // ma_z = m(w_dot - q u + p v)
-    CHECK(coriolis_force<double>(ma.matrix(), nu).isApprox(ma.coriolis(nu) * nu, 1e-12));
+    CHECK(coriolis_term<double>(ma.matrix(), nu).isApprox(ma.coriolis(nu) * nu, 1e-12));
   }
 }
 
@@ -174,7 +174,7 @@ TEST_CASE("damping power is non-negative and the odd extension damps reverse mot
   const auto d = presets::fang2021_damping<double>();
   for (int trial = 0; trial < 200; ++trial) {
     const Vector6<double> nu = random_vector(g, 3.0);
-    CHECK(nu.dot(d.force(nu)) >= 0.0);
+    CHECK(nu.dot(d.term(nu)) >= 0.0);
   }
   Damping<double> r;
   std::uniform_real_distribution<double> pos(0, 5);
@@ -192,13 +192,13 @@ TEST_CASE("damping power is non-negative and the odd extension damps reverse mot
   r.N_r_absr = pos(g);
   for (int trial = 0; trial < 200; ++trial) {
     const Vector6<double> nu = random_vector(g, 3.0);
-    CHECK(nu.dot(r.force(nu)) >= 0.0);
+    CHECK(nu.dot(r.term(nu)) >= 0.0);
   }
   Vector6<double> fwd = Vector6<double>::Zero(), rev = Vector6<double>::Zero();
   fwd(0) = 0.5;
   rev(0) = -0.5;
-  CHECK(d.force(fwd)(0) == Approx(d.X_uu * 0.25));
-  CHECK(d.force(rev)(0) == Approx(-d.X_uu * 0.25));  // u|u|, not u^2
+  CHECK(d.term(fwd)(0) == Approx(d.X_uu * 0.25));
+  CHECK(d.term(rev)(0) == Approx(-d.X_uu * 0.25));  // u|u|, not u^2
   // Every paper term in its place (Eq. 3 / Eq. 8), one coefficient at a time.
   Vector6<double> nu;
   nu << 0.3, -0.4, 0.5, 0.2, -0.6, 0.7;
@@ -233,7 +233,7 @@ TEST_CASE("damping power is non-negative and the odd extension damps reverse mot
     CAPTURE(t.name);
     Damping<double> one;
     one.set(t.name, 2.0);
-    const Vector6<double> f = one.force(nu);
+    const Vector6<double> f = one.term(nu);
     for (int i = 0; i < 6; ++i) CHECK(f(i) == Approx(i == t.row ? 2.0 * t.value : 0.0));
   }
 }
@@ -244,24 +244,24 @@ TEST_CASE("damping rows with held velocities equal the full damping vector") {
   std::uniform_real_distribution<double> c(0.1, 3.0);
   for (const auto& e : Damping<double>::table()) d.*(e.member) = c(g);
   for (int trial = 0; trial < 50; ++trial) {
-    // (force() itself is checked term by term against Eq. 3 / Eq. 8 in the test above.)
+    // (term() itself is checked term by term against Eq. 3 / Eq. 8 in the test above.)
     Vector6<double> nu = random_vector(g, 2.0);
     // Vertical (bits u, w, q): v = p = r = 0; the pruned rows equal the full vector.
     Vector6<double> nv = nu;
     nv(1) = nv(3) = nv(5) = 0;
-    const Vector6<double> full = d.force(nv);
-    CHECK(d.force_row<0x15, 0>(nv) == Approx(full(0)));
-    CHECK(d.force_row<0x15, 2>(nv) == Approx(full(2)));
-    CHECK(d.force_row<0x15, 4>(nv) == Approx(full(4)));
+    const Vector6<double> full = d.term(nv);
+    CHECK(d.term_row<0x15, 0>(nv) == Approx(full(0)));
+    CHECK(d.term_row<0x15, 2>(nv) == Approx(full(2)));
+    CHECK(d.term_row<0x15, 4>(nv) == Approx(full(4)));
     // Surge-yaw (bits u and r): v = w = p = q = 0.
     nu(1) = nu(2) = nu(3) = nu(4) = 0;
-    const Vector6<double> sy = d.force(nu);
-    CHECK(d.force_row<0x21, 0>(nu) == Approx(sy(0)));
-    CHECK(d.force_row<0x21, 5>(nu) == Approx(sy(5)));
+    const Vector6<double> sy = d.term(nu);
+    CHECK(d.term_row<0x21, 0>(nu) == Approx(sy(0)));
+    CHECK(d.term_row<0x21, 5>(nu) == Approx(sy(5)));
   }
 }
 
-TEST_CASE("restoring vector: hand-computed cases with CG/CB offsets, Euler and matrix forms") {
+TEST_CASE("restoring term: hand-computed cases with CG/CB offsets, Euler and matrix forms") {
   Restoring<double> g;
   g.weight = 50.0;
   g.buoyancy = 54.0;
@@ -269,16 +269,16 @@ TEST_CASE("restoring vector: hand-computed cases with CG/CB offsets, Euler and m
   g.r_b = Vector3<double>(0.0, 0.0, 0.0);
   // Level, 4 N positively buoyant: g(2) = -(W - B) = 4, so the load -g pushes the body up
   // (z points down).
-  const Vector6<double> g0 = g.vector(Matrix3<double>::Identity());
+  const Vector6<double> g0 = g.term(Matrix3<double>::Identity());
   CHECK(g0(2) == Approx(4.0));
   CHECK(g0.tail<3>().norm() < 1e-15);
   // Rolled by phi: the low CG gives a righting moment K = -g(3) = -zg W sin(phi).
   const double phi = 0.3;
-  const Vector6<double> gr = g.vector(rotation_zyx(phi, 0.0, 0.0));
+  const Vector6<double> gr = g.term(rotation_zyx(phi, 0.0, 0.0));
   CHECK(-gr(3) == Approx(-0.02 * 50.0 * std::sin(phi)));
   // Pitched nose-up by theta: the righting moment brings the nose down, M = -zg W sin(theta).
   const double th = 0.2;
-  const Vector6<double> gp = g.vector(rotation_zyx(0.0, th, 0.0));
+  const Vector6<double> gp = g.term(rotation_zyx(0.0, th, 0.0));
   CHECK(-gp(4) == Approx(-0.02 * 50.0 * std::sin(th)));
   CHECK(gp(0) == Approx((50.0 - 54.0) * std::sin(th)));
   // The Euler-angle form (Fossen Eq. 4.6) equals the rotation-matrix form everywhere.
@@ -288,11 +288,11 @@ TEST_CASE("restoring vector: hand-computed cases with CG/CB offsets, Euler and m
   g.r_b = Vector3<double>(-0.02, 0.01, -0.01);
   for (int i = 0; i < 20; ++i) {
     const double f = a(rng), t = a(rng), p = a(rng);
-    CHECK(g.vector(rotation_zyx(f, t, p)).isApprox(g.vector_euler(f, t), 1e-12));
+    CHECK(g.term(rotation_zyx(f, t, p)).isApprox(g.term_euler(f, t), 1e-12));
   }
   // Neutral, centred: g = 0 at any attitude (the paper's assumption 1).
   Restoring<double> n{10.0, 10.0, Vector3<double>::Zero(), Vector3<double>::Zero()};
-  CHECK(n.vector(rotation_zyx(0.4, -0.7, 2.0)).norm() < 1e-14);
+  CHECK(n.term(rotation_zyx(0.4, -0.7, 2.0)).norm() < 1e-14);
 }
 
 TEST_CASE("current: body-frame components and the rate a rotating body sees") {
@@ -335,6 +335,52 @@ TEST_CASE("thrust map reproduces X_T, N_T, Z_T, M_T of the paper") {
   CHECK(tc(2) == Approx(2.0));
   CHECK(fp.at(0.5).load(Vector4<double>(10, 10, 0, 0))(0) == Approx(10.0));
   CHECK(fp.at(1.0).matrix().isApprox(v.thrusters().matrix()));
+}
+
+TEST_CASE(
+    "loads and terms: load = -term; damping opposes motion, restoring rights, thrust is B f") {
+  std::mt19937 g(23);
+  // Damping: the load -d(nu) opposes the motion (passivity, nu . load <= 0).
+  const auto d = presets::fang2021_damping<double>();
+  for (int trial = 0; trial < 100; ++trial) {
+    const Vector6<double> nu = random_vector(g, 3.0);
+    CHECK(nu.dot(d.load(nu)) <= 0.0);
+    CHECK(d.load(nu) == -d.term(nu));
+  }
+  Vector6<double> ahead = Vector6<double>::Zero();
+  ahead(0) = 0.8;
+  CHECK(d.load(ahead)(0) == Approx(-(d.X_u * 0.8 + d.X_uu * 0.64)));  // drag points aft
+  // Restoring: neutral body, centre of gravity BG = 3 cm below the centre of buoyancy (z down).
+  // Pitched nose-up, the load pitches it back (M < 0); rolled to starboard, it rolls it back.
+  Restoring<double> r{100.0, 100.0, Vector3<double>(0.0, 0.0, 0.05), Vector3<double>(0, 0, 0.02)};
+  const double BG = 0.03, th = 0.25, phi = 0.3;
+  CHECK(r.load(rotation_zyx(0.0, th, 0.0))(4) == Approx(-BG * 100.0 * std::sin(th)));
+  CHECK(r.load(rotation_zyx(0.0, -th, 0.0))(4) > 0.0);
+  CHECK(r.load(rotation_zyx(phi, 0.0, 0.0))(3) == Approx(-BG * 100.0 * std::sin(phi)));
+  CHECK(r.load(rotation_zyx(phi, th, 0.4)) == -r.term(rotation_zyx(phi, th, 0.4)));
+  Restoring<double> heavy{110.0, 100.0, Vector3<double>::Zero(), Vector3<double>::Zero()};
+  CHECK(heavy.load(Matrix3<double>::Identity())(2) == Approx(10.0));  // sinks: +z is down
+  // Thrust: the load is B f, forward thrust pushes forward.
+  const auto v = presets::fang2021<double>();
+  const Vector4<double> f(3.0, 2.0, -1.0, 0.5);
+  CHECK(v.thrusters().load(f) == v.thrusters().matrix() * f);
+  CHECK(v.thrusters().load(Vector4<double>(1, 1, 0, 0))(0) == Approx(2.0));
+  // Coriolis: the term C(nu) nu does no work, and the added-mass load is -C_A(nu) nu.
+  const Vector6<double> nu = random_vector(g, 2.0);
+  const Matrix6<double> M = v.mass_matrix();
+  CHECK(std::abs(nu.dot(coriolis_term<double>(M, nu))) < 1e-12);
+  CHECK(coriolis_term<double>(v.added_mass().matrix(), nu)
+            .isApprox(v.added_mass().coriolis(nu) * nu, 1e-12));
+  // The deprecated names are the terms, not the loads.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+  CHECK(d.force(nu) == d.term(nu));
+  CHECK(d.force_row<0x3F, 5>(nu) == d.term(nu)(5));
+  CHECK(r.vector(rotation_zyx(phi, th, 0.0)) == r.term(rotation_zyx(phi, th, 0.0)));
+  CHECK(r.vector_euler(phi, th) == r.term_euler(phi, th));
+  CHECK(coriolis_force<double>(M, nu) == coriolis_term<double>(M, nu));
+  CHECK(coriolis_force_from_momentum<double>(M * nu, nu) == coriolis_term<double>(M, nu));
+#pragma GCC diagnostic pop
 }
 
 TEST_CASE("validation names the parameter and the rule") {
@@ -417,7 +463,7 @@ TEST_CASE("lift-type and cross coefficients: each in its row, with its sign") {
     Damping<double> d;
     d.set(c.name, 2.0);
     CHECK(d.get(c.name) == 2.0);
-    const Vector6<double> f = d.force(nu);
+    const Vector6<double> f = d.term(nu);
     for (int i = 0; i < 6; ++i) CHECK(f(i) == Approx(i == c.row ? 2.0 * c.term : 0.0));
     // Sign rule: a positive coefficient gives a load -c * term opposing the motion (all
     // velocities positive here): the load in its row is negative.
@@ -429,19 +475,19 @@ TEST_CASE("lift-type and cross coefficients: each in its row, with its sign") {
   lift.set("Y_uv", 28.6);
   Damping<double> linear;
   linear.set("Y_v", 28.6 * u);
-  CHECK(lift.force(nu)(1) == Approx(linear.force(nu)(1)));
+  CHECK(lift.term(nu)(1) == Approx(linear.term(nu)(1)));
   // The compile-time pruned rows agree with the full rows for every new term.
   Damping<double> all;
   for (const Case& c : cases) all.set(c.name, 1.0 + 0.1 * c.row);
   Vector6<double> planar = nu;
   planar(2) = planar(3) = planar(4) = 0;
-  CHECK(all.force_row<0x23, 1>(planar) == Approx(all.force(planar)(1)));
-  CHECK(all.force_row<0x23, 5>(planar) == Approx(all.force(planar)(5)));
+  CHECK(all.term_row<0x23, 1>(planar) == Approx(all.term(planar)(1)));
+  CHECK(all.term_row<0x23, 5>(planar) == Approx(all.term(planar)(5)));
   Vector6<double> vertical = nu;
   vertical(1) = vertical(3) = vertical(5) = 0;
-  CHECK(all.force_row<0x15, 2>(vertical) == Approx(all.force(vertical)(2)));
-  CHECK(all.force_row<0x15, 4>(vertical) == Approx(all.force(vertical)(4)));
-  CHECK(all.force_row<0x15, 0>(vertical) == Approx(all.force(vertical)(0)));
+  CHECK(all.term_row<0x15, 2>(vertical) == Approx(all.term(vertical)(2)));
+  CHECK(all.term_row<0x15, 4>(vertical) == Approx(all.term(vertical)(4)));
+  CHECK(all.term_row<0x15, 0>(vertical) == Approx(all.term(vertical)(0)));
   // An unknown name lists the valid ones.
   const std::string e = error_of([] { Damping<double>{}.set("Y_vv", 1.0); });
   CHECK(e.find("Y_vv: is not a damping coefficient") == 0);
@@ -460,7 +506,7 @@ TEST_CASE("one centre of gravity: restoring takes r_g from the rigid body or ref
   CHECK(v.restoring().r_g == rg);
   // Pitched by theta, the low CG rights the body: M = -zg W sin(theta) from the one r_g.
   const double th = 0.1;
-  CHECK(-v.restoring().vector(rotation_zyx(0.0, th, 0.0))(4) ==
+  CHECK(v.restoring().load(rotation_zyx(0.0, th, 0.0))(4) ==
         Approx(-0.0196 * 299.0 * std::sin(th)));
   g.r_g = Vector3<double>(0.0, 0.0, 0.02);
   CHECK(error_of([&] {

@@ -172,7 +172,7 @@ TEST_CASE("REMUS 100: the added-mass parts of the thesis's coefficients come fro
   Vector6<double> nu;
   nu << 1.4, 0.12, -0.08, 0.2, 0.15, -0.25;
   const double u = nu(0), sv = nu(1), w = nu(2), p = nu(3), q = nu(4), r = nu(5);
-  const Vector6<double> load = -v.added_mass().coriolis(nu) * nu - v.damping().force(nu);
+  const Vector6<double> load = -v.added_mass().coriolis(nu) * nu + v.damping().load(nu);
   // The thesis's hydrodynamic forces (its Eq. for X_hydro ... N_hydro with the table's values).
   const double X =
       D::X_uabsu * u * std::abs(u) - 35.5 * w * q - 1.93 * q * q + 35.5 * sv * r - 1.93 * r * r;

@@ -260,7 +260,7 @@ template <class Model, int NumThrusters>
       for (Eigen::Index c = 0; c < nc; ++c) {
         DampingT unit;
         unit.*members[static_cast<std::size_t>(c)] = 1.0;
-        row(c) = tr.weight * unit.force(tr.nu)(k);
+        row(c) = tr.weight * unit.term(tr.nu)(k);
       }
       rows.push_back(row);
       rhs.push_back(tr.weight * known_rhs(i));

@@ -145,7 +145,7 @@ template <class Model>
   const auto x = Model::make_state(eta.cast<S>());
   const Matrix3<S> R = Model::rotation(x);
   const Vector6<S> tau_s =
-      model.vehicle().thrusters().load(f) - model.vehicle().restoring().vector(R);
+      model.vehicle().thrusters().load(f) + model.vehicle().restoring().load(R);
   const Damping<double> d = model.vehicle().damping().template cast<double>();
   Eigen::Matrix<double, n, 1> g;
   for (int i = 0; i < n; ++i) {

@@ -177,7 +177,7 @@ class Autopilot {
       const Reference<double> r = shaped(ref2_, sp.speed, dt);
       Vector6<double> nu_d = Vector6<double>::Zero();
       nu_d(0) = r.position;
-      const double ff = damping_.force(nu_d)(0) + plants_.surge.mass * r.velocity;
+      const double ff = damping_.term(nu_d)(0) + plants_.surge.mass * r.velocity;
       tau(0) = pid_[0].update_with_rate(r.position, m.nu(0), 0.0, dt, ff);
       refs_[0] = r.position;
     }
@@ -202,7 +202,7 @@ class Autopilot {
     if (c.speed) {
       Vector6<double> nu_d = Vector6<double>::Zero();
       nu_d(0) = sp.speed;
-      const Scalar ff(damping_.force(nu_d)(0));
+      const Scalar ff(damping_.term(nu_d)(0));
       tau(0) = Scalar(ff + pid_[0].gains().kp * (Scalar(sp.speed) - nu(0)) + integral(0));
     }
     const auto pid = [&](int k, const Scalar& e, const Scalar& r) -> Scalar {

@@ -73,7 +73,7 @@ template <class Model>
                                    autopilot_load_weights());
   Vector6<double> nu_d = Vector6<double>::Zero(), tau_d = Vector6<double>::Zero();
   nu_d(0) = speed;
-  tau_d(0) = still.vehicle().damping().force(nu_d)(0);
+  tau_d(0) = still.vehicle().damping().term(nu_d)(0);
   const auto tr = analysis::trim(still, Vector4<double>(alloc.pseudo_inverse() * tau_d));
   if (!tr.converged())
     throw invalid_parameter("speed", "no steady state at this speed: " + tr.message);

@@ -432,27 +432,27 @@ class SwimmingModel {
         a_cb = R.transpose() * current_.rate(t);
         nu_c_dot += a_cb;
       }
-      Vector6<Scalar> rhs = -coriolis_force_from_momentum<Scalar>(M_RB_a_ * nu_a + M_RB_lin_ * v_cb,
-                                                                  nu_g);  // C_RB(nu) nu
+      Vector6<Scalar> rhs = -coriolis_term_from_momentum<Scalar>(M_RB_a_ * nu_a + M_RB_lin_ * v_cb,
+                                                                 nu_g);  // C_RB(nu) nu
       rhs -= M_RB_lin_ * nu_c_dot;
-      rhs -= coriolis_force_from_momentum<Scalar>(M_A_a_ * nu_a, nu);  // C_A(nu_r) nu_r
+      rhs -= coriolis_term_from_momentum<Scalar>(M_A_a_ * nu_a, nu);  // C_A(nu_r) nu_r
       if (time_varying_) {  // Froude-Krylov: the water's pressure gradient on the displaced fluid
         const Vector3<Scalar> f = fluid_mass_ * a_cb;
         rhs.template head<3>() += f;
         rhs.template tail<3>() += vehicle_.restoring().r_b.cross(f);
       }
-      if (has_restoring_) rhs -= vehicle_.restoring().vector(R);
+      if (has_restoring_) rhs -= vehicle_.restoring().term(R);
       // inactive nu_r are zero: the compile-time pruned damping rows hold
       const velocity_vector d =
           active_damping(nu, std::make_integer_sequence<int, velocity_size>{});
       for (int i = 0; i < velocity_size; ++i) rhs_a(i) = tau_a(i) + rhs(idx(i)) - d(i);
     } else {
-      const Vector6<Scalar> c = coriolis_force_from_momentum<Scalar>(M_a_ * nu_a, nu);
+      const Vector6<Scalar> c = coriolis_term_from_momentum<Scalar>(M_a_ * nu_a, nu);
       const velocity_vector d =
           active_damping(nu, std::make_integer_sequence<int, velocity_size>{});
       for (int i = 0; i < velocity_size; ++i) rhs_a(i) = tau_a(i) - c(idx(i)) - d(i);
       if (has_restoring_) {
-        const Vector6<Scalar> g = vehicle_.restoring().vector(R);
+        const Vector6<Scalar> g = vehicle_.restoring().term(R);
         for (int i = 0; i < velocity_size; ++i) rhs_a(i) -= g(idx(i));
       }
     }
@@ -639,7 +639,7 @@ class SwimmingModel {
     velocity_vector rhs;
     kernel_rows(n, a, nu, tau_a, rhs, std::make_integer_sequence<int, velocity_size>{});
     if (has_restoring_) {
-      const Vector6<Scalar> g = vehicle_.restoring().vector(R);
+      const Vector6<Scalar> g = vehicle_.restoring().term(R);
       for (int i = 0; i < velocity_size; ++i) rhs(i) -= g(idx(i));
     }
     for (int i = 0; i < velocity_size; ++i) dxdt(pose_size + i) = minv_diag_[i] * rhs(i);
@@ -730,9 +730,9 @@ class SwimmingModel {
                                  std::integer_sequence<int, I...>) const {
     velocity_vector d;
     if (extended_damping_)
-      ((d(I) = vehicle_.damping().template force_row<active_mask(), idx(I), true>(nu)), ...);
+      ((d(I) = vehicle_.damping().template term_row<active_mask(), idx(I), true>(nu)), ...);
     else
-      ((d(I) = vehicle_.damping().template force_row<active_mask(), idx(I), false>(nu)), ...);
+      ((d(I) = vehicle_.damping().template term_row<active_mask(), idx(I), false>(nu)), ...);
     return d;
   }
 

@@ -27,10 +27,11 @@ Matrix6<Scalar> coriolis_matrix(const Matrix6<Scalar>& M, const Vector6<Scalar>&
   return C;
 }
 
-/// @brief C(nu) nu from the generalised momentum a = M nu, without forming C:
-/// [omega x a1 ; v x a1 + omega x a2] [N, N m]. The models pass a = M(:, active) nu_active.
+/// @brief The Coriolis term C(nu) nu [N, N m] from the generalised momentum a = M nu, without
+/// forming C: [omega x a1 ; v x a1 + omega x a2]. It stands on the left-hand side of Fossen's
+/// equation; the load on the body is its negative. The models pass a = M(:, active) nu_active.
 template <class Scalar>
-Vector6<Scalar> coriolis_force_from_momentum(const Vector6<Scalar>& a, const Vector6<Scalar>& nu) {
+Vector6<Scalar> coriolis_term_from_momentum(const Vector6<Scalar>& a, const Vector6<Scalar>& nu) {
   const Vector3<Scalar> v = nu.template head<3>(), w = nu.template tail<3>();
   const Vector3<Scalar> a1 = a.template head<3>(), a2 = a.template tail<3>();
   Vector6<Scalar> c;
@@ -39,10 +40,28 @@ Vector6<Scalar> coriolis_force_from_momentum(const Vector6<Scalar>& a, const Vec
   return c;
 }
 
-/// @brief The vector C(nu) nu without forming C [N, N m].
+/// @brief The Coriolis term C(nu) nu of the mass matrix M without forming C [N, N m] (the load
+/// on the body is -C(nu) nu).
 template <class Scalar>
-Vector6<Scalar> coriolis_force(const Matrix6<Scalar>& M, const Vector6<Scalar>& nu) {
-  return coriolis_force_from_momentum<Scalar>(M * nu, nu);
+Vector6<Scalar> coriolis_term(const Matrix6<Scalar>& M, const Vector6<Scalar>& nu) {
+  return coriolis_term_from_momentum<Scalar>(M * nu, nu);
+}
+
+/// @brief Deprecated name of coriolis_term_from_momentum(): the term C(nu) nu, not the load.
+template <class Scalar>
+[[deprecated(
+    "coriolis_force_from_momentum is the Coriolis term C(nu) nu, not the load: use "
+    "coriolis_term_from_momentum")]] Vector6<Scalar>
+coriolis_force_from_momentum(const Vector6<Scalar>& a, const Vector6<Scalar>& nu) {
+  return coriolis_term_from_momentum<Scalar>(a, nu);
+}
+
+/// @brief Deprecated name of coriolis_term(): the term C(nu) nu, not the load.
+template <class Scalar>
+[[deprecated(
+    "coriolis_force is the Coriolis term C(nu) nu, not the load: use coriolis_term")]] Vector6<Scalar>
+coriolis_force(const Matrix6<Scalar>& M, const Vector6<Scalar>& nu) {
+  return coriolis_term<Scalar>(M, nu);
 }
 
 }  // namespace lumbricus

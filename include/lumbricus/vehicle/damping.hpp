@@ -15,8 +15,9 @@ namespace lumbricus {
 
 /// @brief Hydrodynamic (viscous and lift-type) coefficients, stored positive where they damp.
 ///
-/// The load on the body is -d(nu_r), with nu_r = [u v w p q r] the body velocity relative to
-/// the water and
+/// The damping term d(nu_r) = D(nu_r) nu_r (term(), on the left-hand side of Fossen's equation)
+/// has the rows below; the load on the body is load() = -d(nu_r), with nu_r = [u v w p q r] the
+/// body velocity relative to the water:
 ///
 ///     X: X_u u + X_uu u|u| + X_vv v^2 + X_rr r^2 + X_vr v r + X_ww w^2 + X_qq q^2 + X_wq w q
 ///     Y: Y_v v + Y_r r + Y_v|v| v|v| + Y_r|r| r|r| + Y_v|r| v|r|
@@ -116,23 +117,38 @@ struct Damping {
   Scalar N_wp{0};  ///< N_wp: d_N += N_wp w p, moment [N m]
   Scalar N_pq{0};  ///< N_pq: d_N += N_pq p q, moment [N m]
 
-  /// @brief The damping vector d(nu_r) = D(nu_r) nu_r [N, N m]; the load is -d(nu_r).
-  [[nodiscard]] Vector6<Scalar> force(const Vector6<Scalar>& nu) const {
+  /// @brief The damping term d(nu_r) = D(nu_r) nu_r [N, N m], as it stands on the left-hand
+  /// side of Fossen's equation (M nu_dot + ... + d(nu_r) + g(eta) = tau); the load on the body
+  /// is load(nu_r) = -term(nu_r) (docs/theory.md section 1, "Loads and terms").
+  /// @param nu velocity relative to the water nu_r = [u v w p q r], body frame [m/s, rad/s]
+  [[nodiscard]] Vector6<Scalar> term(const Vector6<Scalar>& nu) const {
     Vector6<Scalar> d;
-    d << force_row<0x3Fu, 0>(nu), force_row<0x3Fu, 1>(nu), force_row<0x3Fu, 2>(nu),
-        force_row<0x3Fu, 3>(nu), force_row<0x3Fu, 4>(nu), force_row<0x3Fu, 5>(nu);
+    d << term_row<0x3Fu, 0>(nu), term_row<0x3Fu, 1>(nu), term_row<0x3Fu, 2>(nu),
+        term_row<0x3Fu, 3>(nu), term_row<0x3Fu, 4>(nu), term_row<0x3Fu, 5>(nu);
     return d;
   }
+  /// @brief The damping load on the body -d(nu_r) [N, N m], body frame: it enters
+  /// M nu_dot = sum of loads with a plus sign; with the direct coefficients alone it opposes
+  /// the motion (nu_r . load <= 0).
+  /// @param nu velocity relative to the water nu_r, body frame [m/s, rad/s]
+  [[nodiscard]] Vector6<Scalar> load(const Vector6<Scalar>& nu) const { return -term(nu); }
+  /// @brief Deprecated name of term(): the damping term d(nu_r), NOT the load on the body.
+  [[deprecated(
+      "Damping::force is the damping term d(nu), not the load: use term(nu) (or "
+      "load(nu) = -term(nu))")]] [[nodiscard]] Vector6<Scalar>
+  force(const Vector6<Scalar>& nu) const {
+    return term(nu);
+  }
 
-  /// @brief Row `Row` of d(nu) when the components of nu outside the bit mask `NonZero`
-  /// (bit i: nu(i) may be non-zero) are known to be zero: the terms they multiply are dropped
-  /// at compile time. `force()` is `force_row<0x3F, i>` for every row (one source of truth). The
-  /// models use it for the rows of their active DOFs (inactive velocities are held at zero).
-  /// `Extended = false` drops the lift-type and cross terms added to Fossen's / Prestero's set
-  /// (X_ww .. N_pq) at compile time: the models use it when they are all zero
+  /// @brief Row `Row` of the damping term d(nu) when the components of nu outside the bit mask
+  /// `NonZero` (bit i: nu(i) may be non-zero) are known to be zero: the terms they multiply are
+  /// dropped at compile time. `term()` is `term_row<0x3F, i>` for every row (one source of
+  /// truth). The models use it for the rows of their active DOFs (inactive velocities are held
+  /// at zero). `Extended = false` drops the lift-type and cross terms added to Fossen's /
+  /// Prestero's set (X_ww .. N_pq) at compile time: the models use it when they are all zero
   /// (has_extended_terms()), so that the paper's vehicles pay nothing for them.
   template <unsigned NonZero, int Row, bool Extended = true>
-  [[nodiscard]] Scalar force_row(const Vector6<Scalar>& nu) const {
+  [[nodiscard]] Scalar term_row(const Vector6<Scalar>& nu) const {
     using std::abs;
     static_assert(Row >= 0 && Row < 6, "Row is an index into [X Y Z K M N]");
     constexpr bool U = NonZero & 1u, V = NonZero & 2u, W = NonZero & 4u, P = NonZero & 8u,
@@ -188,6 +204,13 @@ struct Damping {
     (void)q;
     (void)r;
     return d;
+  }
+  /// @brief Deprecated name of term_row(): a row of the damping term d(nu), not of the load.
+  template <unsigned NonZero, int Row, bool Extended = true>
+  [[deprecated(
+      "Damping::force_row is a row of the damping term d(nu): use term_row")]] [[nodiscard]] Scalar
+  force_row(const Vector6<Scalar>& nu) const {
+    return term_row<NonZero, Row, Extended>(nu);
   }
 
   /// @brief Sets a coefficient by its name ("X_uu", "Y_v|v|", "Z_|w|", "M_q|q|", "Y_uv", ...;

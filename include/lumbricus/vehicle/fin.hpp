@@ -102,7 +102,9 @@ struct Fin {
     if (!(detail::value_of(w.squaredNorm()) > 0.0)) return Scalar(0);
     return Scalar(atan2(Scalar(w.dot(n)), Scalar(-w.dot(c))));
   }
-  /// @brief Body load tau = [F; r x F] [N, N m] of the fin at angle delta [rad] for nu_r.
+  /// @brief The fin's load on the body tau = [F; r x F] [N, N m], body frame, at angle delta
+  /// [rad] for nu_r: a load in the library's sense (it enters M nu_dot = sum of loads with a
+  /// plus sign; docs/theory.md section 1).
   [[nodiscard]] Vector6<Scalar> load(const Scalar& delta, const Vector6<Scalar>& nu_r) const {
     using std::atan2;
     using std::sqrt;

@@ -10,8 +10,9 @@ namespace lumbricus {
 
 /// @brief Weight W, buoyancy B and their points of action, body frame (z down).
 ///
-/// The restoring load enters the equation of motion as +g(eta) on the left-hand side, i.e.
-/// the load on the body is -g(eta). With W = B and r_g = r_b (the paper's assumption 1) g = 0.
+/// The restoring term g(eta) (term()) stands on the left-hand side of Fossen's equation
+/// (M nu_dot + ... + g(eta) = tau); the load on the body is load() = -g(eta) (docs/theory.md
+/// section 1, "Loads and terms"). With W = B and r_g = r_b (the paper's assumption 1) g = 0.
 template <class Scalar>
 struct Restoring {
   Scalar weight{0};                               ///< W = m g [N]
@@ -29,9 +30,10 @@ struct Restoring {
     }
   }
 
-  /// @brief g(eta) from the rotation matrix R (body -> global): with f_g = R^T [0 0 W] and
-  /// f_b = -R^T [0 0 B], g = -[f_g + f_b ; r_g x f_g + r_b x f_b] [N, N m].
-  [[nodiscard]] Vector6<Scalar> vector(const Matrix3<Scalar>& R) const {
+  /// @brief The restoring term g(eta) [N, N m], body frame, from the rotation matrix R (body ->
+  /// global): with f_g = R^T [0 0 W] and f_b = -R^T [0 0 B], g = -[f_g + f_b ; r_g x f_g +
+  /// r_b x f_b]. The load on the body is load(R) = -g.
+  [[nodiscard]] Vector6<Scalar> term(const Matrix3<Scalar>& R) const {
     const Vector3<Scalar> down = R.transpose().col(2);  // R^T e_z
     const Vector3<Scalar> fg = weight * down, fb = -buoyancy * down;
     Vector6<Scalar> g;
@@ -39,9 +41,15 @@ struct Restoring {
     g.template tail<3>() = -(r_g.cross(fg) + r_b.cross(fb));
     return g;
   }
+  /// @brief The restoring load on the body -g(eta) = [f_g + f_b ; r_g x f_g + r_b x f_b]
+  /// [N, N m], body frame (gravity at r_g, buoyancy at r_b): it enters M nu_dot = sum of loads
+  /// with a plus sign. @param R rotation body -> global
+  [[nodiscard]] Vector6<Scalar> load(const Matrix3<Scalar>& R) const { return -term(R); }
 
-  /// @brief g(eta) in Fossen's Euler-angle form (Fossen 2011, Eq. 4.6) [N, N m].
-  [[nodiscard]] Vector6<Scalar> vector_euler(const Scalar& phi, const Scalar& theta) const {
+  /// @brief The restoring term g(eta) in Fossen's Euler-angle form (Fossen 2011, Eq. 4.6)
+  /// [N, N m]; equal to term(R) for R = R(phi, theta, psi) (it does not depend on psi).
+  /// @param phi roll [rad]; @param theta pitch [rad]
+  [[nodiscard]] Vector6<Scalar> term_euler(const Scalar& phi, const Scalar& theta) const {
     using std::cos;
     using std::sin;
     const Scalar W = weight, B = buoyancy;
@@ -53,6 +61,21 @@ struct Restoring {
         (zg * W - zb * B) * st + (xg * W - xb * B) * ct * cf,
         -(xg * W - xb * B) * ct * sf - (yg * W - yb * B) * st;
     return g;
+  }
+
+  /// @brief Deprecated name of term(): the restoring term g(eta), NOT the load on the body.
+  [[deprecated(
+      "Restoring::vector is the restoring term g(eta), not the load: use term(R) (or "
+      "load(R) = -term(R))")]] [[nodiscard]] Vector6<Scalar>
+  vector(const Matrix3<Scalar>& R) const {
+    return term(R);
+  }
+  /// @brief Deprecated name of term_euler(): the restoring term g(eta) in Euler angles.
+  [[deprecated(
+      "Restoring::vector_euler is the restoring term g(eta): use "
+      "term_euler")]] [[nodiscard]] Vector6<Scalar>
+  vector_euler(const Scalar& phi, const Scalar& theta) const {
+    return term_euler(phi, theta);
   }
 
   /// @brief The same values in another scalar type.

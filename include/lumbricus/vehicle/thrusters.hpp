@@ -54,7 +54,9 @@ class ThrusterArray {
   /// @brief From a configuration matrix directly.
   explicit ThrusterArray(const matrix_type& B) : B_(B) {}
 
-  /// @brief tau = B f [N, N m].
+  /// @brief The thrust load on the body tau = B f [N, N m], body frame: a load in the library's
+  /// sense (it enters M nu_dot = sum of loads with a plus sign; docs/theory.md section 1).
+  /// @param f thrust forces [N]
   [[nodiscard]] Vector6<Scalar> load(const force_type& f) const { return B_ * f; }
   /// @brief The configuration matrix B.
   [[nodiscard]] const matrix_type& matrix() const { return B_; }
