@@ -6,12 +6,12 @@
 // --png draws the PNG with gnuplot (examples/scripts/plot_gait.sh); a PNG that cannot be drawn
 // fails the run (exit 1).
 #include <lumbricus/gait.hpp>
+#include <lumbricus/io/csv_file.hpp>
 #include <lumbricus/presets/fang2021/gait.hpp>
 
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "support/cli.hpp"
@@ -38,29 +38,32 @@ int run(int argc, char** argv) {
       "dt = %.0f s\n",
       paper::segments, 100 * paper::stroke, paper::actuation_time);
   std::printf("gait  k nA nR  period [s]  paper [cm/s]  lumbricus [cm/s]  difference\n");
-  std::string rows;
+  // Opened before the table is computed: a file that cannot be written fails the run at once.
+  std::optional<lumbricus::CsvFile> csv;
+  if (!csv_path.empty()) csv.emplace(csv_path, "gait,k,nA,nR,paper_cm_s,library_cm_s", "--csv");
+  lumbricus::CsvRow row;
   for (std::size_t i = 0; i < library.size(); ++i) {
     const lumbricus::GaitParameters& g = paper::table1_gaits[i];
     const double paper_cm = 100 * paper::table1_paper_speeds[i];
     const double ours_cm = 100 * library[i];
     std::printf("%4zu  %d %2d %2d  %10.1f  %12.3f  %16.5f  %+10.5f\n", i + 1, g.modules(),
-                g.anchoring(), g.relaxing(), lumbricus::gait_period(g, paper::actuation_time),
-                paper_cm, ours_cm, ours_cm - paper_cm);
-    rows += std::to_string(i + 1) + ',' + std::to_string(g.modules()) + ',' +
-            std::to_string(g.anchoring()) + ',' + std::to_string(g.relaxing()) + ',' +
-            std::to_string(paper_cm) + ',' + std::to_string(ours_cm) + '\n';
+                g.anchoring_segments(), g.relaxing_segments(),
+                lumbricus::gait_period(g, paper::actuation_time), paper_cm, ours_cm,
+                ours_cm - paper_cm);
+    if (csv) {
+      row.clear();
+      row.number(static_cast<double>(i + 1)).number(g.modules());
+      row.number(g.anchoring_segments()).number(g.relaxing_segments());
+      csv->row(row.number(paper_cm).number(ours_cm).view());
+    }
   }
   std::printf(
       "maximum: gait 5 (nA = 1, nR = 2) %.3f cm/s; minimum: gait 4 (nA = 4, nR = 1) "
       "%.3f cm/s\n",
       100 * library[4], 100 * library[3]);
 
-  if (!csv_path.empty()) {
-    std::ofstream csv(csv_path);
-    if (!csv) throw cli::Failure{"--csv: cannot open '" + csv_path + "' for writing"};
-    csv << "gait,k,nA,nR,paper_cm_s,library_cm_s\n" << rows;
-    csv.close();  // flushes: a full disk shows here
-    if (!csv) throw cli::Failure{"--csv: cannot write '" + csv_path + "'"};
+  if (csv) {
+    csv->close();  // flushes: a full disk shows here (io_error naming the file)
     if (out.csv_requested()) std::cout << "csv: " << csv_path << '\n';
   }
   out.draw("plot_gait.sh", {"fig14"});

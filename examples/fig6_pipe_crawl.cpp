@@ -1,18 +1,17 @@
 // Fig. 6 of the paper: gait (k, nA, nR) = (1, 1, 1) crawling 10 periods (60 s) in the 129 mm
 // underwater pipe. The paper measured 0.428 m (7.13 mm/s); Eq. (11) predicts 1.1092 m ideal,
 // and the library's stroke efficiency (fitted, `fang2021_gait::stroke_efficiency`) reproduces
-// the measurement. Also shows the belt geometry's anchoring check.
+// the measurement. Also shows the belt geometry's wall-contact check.
 //
 //   fig6_pipe_crawl [--csv FILE] [--png FILE]
 //
 // --png draws the PNG with gnuplot (examples/scripts/plot_gait.sh); a PNG that cannot be drawn
 // fails the run (exit 1).
 #include <lumbricus/gait.hpp>
+#include <lumbricus/io/csv_file.hpp>
 #include <lumbricus/presets/fang2021/gait.hpp>
 
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <string>
 
@@ -37,7 +36,7 @@ int run(int argc, char** argv) {
   const lumbricus::PipeCrawler<double> crawler = paper::experiment_crawler();
   const lumbricus::GaitKinematics<double> ideal(paper::ExperimentGait{}, paper::stroke,
                                                 paper::actuation_time);
-  const lumbricus::Anchoring<double>& contact = crawler.anchoring();
+  const lumbricus::WallContact<double>& contact = crawler.wall_contact();
   const double duration = paper::measured_duration;
   const double ours = paper::displacement_in_10_periods();
 
@@ -47,7 +46,7 @@ int run(int argc, char** argv) {
       paper::segments, paper::servo_angle * 180 / 3.14159265358979323846, 1000 * paper::stroke,
       paper::actuation_time, crawler.kinematics().period());
   std::printf(
-      "anchoring: contracted segment %.1f mm in the %.0f mm pipe (relaxed %.0f mm): %s, "
+      "wall contact: contracted segment %.1f mm in the %.0f mm pipe (relaxed %.0f mm): %s, "
       "interference %.1f mm\n",
       1000 * contact.contracted_diameter, 1000 * contact.pipe_diameter,
       1000 * paper::relaxed_body_diameter, contact.anchors ? "anchors" : "does NOT anchor",
@@ -62,18 +61,17 @@ int run(int argc, char** argv) {
               paper::stroke_efficiency);
 
   if (!csv_path.empty()) {
-    std::ofstream csv(csv_path);
-    if (!csv) throw cli::Failure{"--csv: cannot open '" + csv_path + "' for writing"};
-    csv << "t,ideal_mean,mean,head,tail,paper_average\n";
+    lumbricus::CsvFile csv(csv_path, "t,ideal_mean,mean,head,tail,paper_average", "--csv");
+    lumbricus::CsvRow row;
     const int samples = 20;  // per actuation
     for (int i = 0; i <= static_cast<int>(duration) * samples; ++i) {
       const double t = static_cast<double>(i) / samples * paper::actuation_time;
       const lumbricus::CrawlSample<double> s = crawler.sample(t);
-      csv << t << ',' << ideal.mean_displacement(t) << ',' << s.mean << ',' << s.head << ','
-          << s.tail << ',' << paper::measured_displacement * t / duration << '\n';
+      row.clear();
+      row.number(t).number(ideal.mean_displacement(t)).number(s.mean).number(s.head);
+      csv.row(row.number(s.tail).number(paper::measured_displacement * t / duration).view());
     }
-    csv.close();  // flushes: a full disk shows here
-    if (!csv) throw cli::Failure{"--csv: cannot write '" + csv_path + "'"};
+    csv.close();  // flushes: a full disk shows here (io_error naming the file)
     if (out.csv_requested()) std::cout << "csv: " << csv_path << '\n';
   }
   out.draw("plot_gait.sh", {"fig6"});

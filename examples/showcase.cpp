@@ -24,8 +24,9 @@ std::vector<table::Row> crawling_rows() {
   for (std::size_t i = 0; i < speeds.size(); ++i) {
     const auto& gait = g::table1_gaits[i];
     rows.push_back({"Fig. 14 speed, gait " + std::to_string(i + 1) + " (k,nA,nR)=(" +
-                        std::to_string(gait.modules()) + "," + std::to_string(gait.anchoring()) +
-                        "," + std::to_string(gait.relaxing()) + "), Eq. 11",
+                        std::to_string(gait.modules()) + "," +
+                        std::to_string(gait.anchoring_segments()) + "," +
+                        std::to_string(gait.relaxing_segments()) + "), Eq. 11",
                     100 * g::table1_paper_speeds[i], 100 * speeds[i], "cm/s", "ideal, no slip"});
   }
   const double x60 = g::displacement_in_10_periods<double>();

@@ -43,8 +43,9 @@ naming "N", "k", "nA" or "nR" otherwise. Eq. (11) of the paper.)")
       .def(py::init<int, int, int, int>(), py::arg("N"), py::arg("k"), py::arg("nA"), py::arg("nR"))
       .def_property_readonly("N", &GaitParameters::segments, "total number of segments")
       .def_property_readonly("k", &GaitParameters::modules, "driving modules")
-      .def_property_readonly("nA", &GaitParameters::anchoring, "anchoring segments per module")
-      .def_property_readonly("nR", &GaitParameters::relaxing,
+      .def_property_readonly("nA", &GaitParameters::anchoring_segments,
+                             "anchoring segments per module")
+      .def_property_readonly("nR", &GaitParameters::relaxing_segments,
                              "relaxing/contracting segments per module")
       .def_property_readonly("moves", &GaitParameters::moves, "N > k (nA + nR)")
       .def("period", &gait_period<double>, py::arg("dt"),
@@ -55,8 +56,8 @@ naming "N", "k", "nA" or "nR" otherwise. Eq. (11) of the paper.)")
       .def("__eq__", [](const GaitParameters& a, const GaitParameters& b) { return a == b; })
       .def("__repr__", [](const GaitParameters& g) {
         return "Gait(N=" + std::to_string(g.segments()) + ", k=" + std::to_string(g.modules()) +
-               ", nA=" + std::to_string(g.anchoring()) + ", nR=" + std::to_string(g.relaxing()) +
-               ")";
+               ", nA=" + std::to_string(g.anchoring_segments()) +
+               ", nR=" + std::to_string(g.relaxing_segments()) + ")";
       });
 
   py::class_<Kinematics>(m, "GaitKinematics", R"(Time-resolved kinematics of a gait with stroke
@@ -71,7 +72,9 @@ start [m], forward positive, evaluated in C++.)")
       .def_property_readonly("dl", &Kinematics::dl, "stroke per actuation [m]")
       .def_property_readonly("dt", &Kinematics::dt, "actuation time [s]")
       .def_property_readonly("efficiency", &Kinematics::efficiency, "stroke efficiency eta")
-      .def_property_readonly("anchored", &Kinematics::anchored, "anchoring segments hold the wall")
+      .def_property_readonly("anchors", &Kinematics::anchors,
+                             "the gait anchors: its anchoring segments hold the wall")
+      .def_property_readonly("anchored", &Kinematics::anchors, "deprecated name of anchors")
       .def_property_readonly("period", &Kinematics::period, "T = (N / nR) dt [s]")
       .def_property_readonly("ideal_speed", &Kinematics::ideal_speed, "Eq. (11) V [m/s]")
       .def_property_readonly("average_speed", &Kinematics::average_speed, "eta V [m/s]")

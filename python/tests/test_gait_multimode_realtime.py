@@ -41,6 +41,9 @@ def test_kinematics_arrays():
     assert grid.shape == (601, 1)
     frac = k.contracted_fraction(0, t)
     assert frac.min() >= 0.0 and frac.max() <= 1.0
+    # The gait anchors; a GaitKinematics.unanchored one does not ("anchored": the old name).
+    loose = lb.GaitKinematics.unanchored(lb.Gait(6, 1, 1, 1), fg.stroke, 1.0)
+    assert k.anchors and k.anchored and not loose.anchors and loose.average_speed == 0.0
 
 
 def test_pipe_crawler_anchors_only_in_a_narrow_pipe():

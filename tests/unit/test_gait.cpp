@@ -1,6 +1,6 @@
 // In-pipe peristaltic gait: policy and validation, schedule, Eq. (11), time-resolved kinematics
 // against an independent step-by-step simulation that holds the anchors, belt-arc geometry,
-// anchoring, and the paper's stroke efficiency.
+// wall contact, and the paper's stroke efficiency.
 #include <lumbricus/gait.hpp>
 #include <lumbricus/presets/fang2021/gait.hpp>
 
@@ -147,7 +147,8 @@ std::string thrown_parameter(F&& f) {
 TEST_CASE("gait policy converts to the runtime gait and reports motion") {
   using G = Gait<6, 1, 1, 1>;
   static_assert(GaitPolicy<G>);
-  static_assert(G::segments == 6 && G::modules == 1 && G::anchoring == 1 && G::relaxing == 1);
+  static_assert(G::segments == 6 && G::modules == 1 && G::anchoring_segments == 1 &&
+                G::relaxing_segments == 1);
   static_assert(G::moves);
   static_assert(!Gait<6, 1, 4, 2>::moves);  // N == k (nA + nR): allowed, V = 0
   constexpr GaitParameters g = G{};
@@ -395,13 +396,13 @@ TEST_CASE_TEMPLATE("belt arc geometry against hand-computed values", Scalar, flo
   // theta = pi/3: c / s = 3 sqrt(3) / (2 pi), h = 3 s / (4 pi)
   const double e3 = 1.0 - 3.0 * std::sqrt(3.0) / (2.0 * pi);
   CHECK(belt_half_angle(Scalar(e3)) == doctest::Approx(pi / 3).epsilon(tol));
-  CHECK(belt_bulge_from_shortening(s, Scalar(0.08 * e3)) ==
+  CHECK(belt_bulge_from_stroke(s, Scalar(0.08 * e3)) ==
         doctest::Approx(3 * 0.08 / (4 * pi)).epsilon(tol));
   // the paper's stroke 27.73 mm (high-precision reference values)
   CHECK(belt_half_angle(Scalar(0.02773 / 0.08)) == doctest::Approx(1.529190106882994).epsilon(tol));
   CHECK(belt_bulge(s, Scalar(0.08 - 0.02773)) ==
         doctest::Approx(0.025069630745514347).epsilon(tol));
-  CHECK(belt_bulge_from_shortening(s, Scalar(0.003)) ==
+  CHECK(belt_bulge_from_stroke(s, Scalar(0.003)) ==
         doctest::Approx(0.009361401689592560).epsilon(tol));
   // cord pull: 145 deg on the paper's drum is 27.73 mm
   CHECK(fang2021_gait::drum_radius == doctest::Approx(0.0109574).epsilon(1e-5));
@@ -412,15 +413,15 @@ TEST_CASE_TEMPLATE("belt arc geometry against hand-computed values", Scalar, flo
 TEST_CASE("belt arc limits: flat belt, small-angle series, round trips, errors") {
   const double s = 0.08;
   CHECK(belt_bulge(s, s) == 0.0);  // flat belt: no bulge
-  CHECK(belt_bulge_from_shortening(s, 0.0) == 0.0);
+  CHECK(belt_bulge_from_stroke(s, 0.0) == 0.0);
   CHECK(belt_half_angle(0.0) == 0.0);
-  // tiny shortening: h / s = sqrt(6 e) / 4 (1 - 0.35 e + O(e^2)), full relative precision
+  // tiny stroke: h / s = sqrt(6 e) / 4 (1 - 0.35 e + O(e^2)), full relative precision
   for (double e : {1e-4, 1e-7, 1e-10, 1e-14}) {
     CAPTURE(e);
-    CHECK(belt_bulge_from_shortening(s, e * s) / s ==
+    CHECK(belt_bulge_from_stroke(s, e * s) / s ==
           doctest::Approx(std::sqrt(6 * e) / 4 * (1 - 0.35 * e)).epsilon(1e-7 * e + 1e-15));
   }
-  CHECK(belt_bulge_from_shortening(s, 0.000008) ==
+  CHECK(belt_bulge_from_stroke(s, 0.000008) ==
         doctest::Approx(0.000489880801796867).epsilon(1e-14));
   // round trip theta -> e (closed form in long double) -> theta, across the series threshold
   for (double theta : {0.01, 0.2, 0.2499, 0.25, 0.2501, 0.7, 1.5, 2.5, 3.0, 3.1}) {
@@ -429,45 +430,46 @@ TEST_CASE("belt arc limits: flat belt, small-angle series, round trips, errors")
     const auto e = static_cast<double>(1.0L - std::sin(t) / t);
     CHECK(belt_half_angle(e) == doctest::Approx(theta).epsilon(1e-13));
   }
-  // the bulge grows with the shortening up to theta = tan(theta / 2), theta = 2.3311, where
+  // the bulge grows with the stroke up to theta = tan(theta / 2), theta = 2.3311, where
   // the arc is well past a half circle (dl = 0.689 s); beyond, the shrinking radius wins
   const double theta_peak = 2.3311223704144226;
   const double dl_peak = s * (1 - std::sin(theta_peak) / theta_peak);
   double previous = 0.0;
   for (double dl = 0.001; dl < dl_peak; dl += 0.001) {
-    const double h = belt_bulge_from_shortening(s, dl);
+    const double h = belt_bulge_from_stroke(s, dl);
     REQUIRE(h > previous);
     previous = h;
   }
-  const double h_peak = belt_bulge_from_shortening(s, dl_peak);
+  const double h_peak = belt_bulge_from_stroke(s, dl_peak);
   CHECK(h_peak == doctest::Approx(s * (1 - std::cos(theta_peak)) / (2 * theta_peak)));
-  CHECK(belt_bulge_from_shortening(s, dl_peak - 1e-4) < h_peak);
-  CHECK(belt_bulge_from_shortening(s, dl_peak + 1e-4) < h_peak);
-  CHECK(belt_bulge_from_shortening(s, 0.0799) < h_peak);
+  CHECK(belt_bulge_from_stroke(s, dl_peak - 1e-4) < h_peak);
+  CHECK(belt_bulge_from_stroke(s, dl_peak + 1e-4) < h_peak);
+  CHECK(belt_bulge_from_stroke(s, 0.0799) < h_peak);
   CHECK(thrown_parameter([] { (void)belt_bulge(0.08, 0.081); }) == "chord");
   CHECK(thrown_parameter([] { (void)belt_bulge(0.0, 0.05); }) == "belt_length");
-  CHECK(thrown_parameter([] { (void)belt_bulge_from_shortening(0.08, 0.08); }) == "shortening");
-  CHECK(thrown_parameter([] { (void)belt_half_angle(1.0); }) == "shortening_ratio");
-  CHECK(thrown_parameter([] { (void)belt_half_angle(-0.1); }) == "shortening_ratio");
+  CHECK(thrown_parameter([] { (void)belt_bulge_from_stroke(0.08, 0.08); }) == "dl");
+  CHECK(thrown_parameter([] { (void)belt_half_angle(1.0); }) == "stroke_ratio");
+  CHECK(thrown_parameter([] { (void)belt_half_angle(-0.1); }) == "stroke_ratio");
   CHECK(thrown_parameter([] { (void)cord_pull(0.01, -1.0); }) == "servo_angle");
 }
 
-TEST_CASE("anchoring in the paper's 129 mm pipe, and no progress in a too-wide pipe") {
+TEST_CASE("wall contact in the paper's 129 mm pipe, and no progress in a too-wide pipe") {
   const auto geometry = fang2021_gait::segment_geometry();
   CHECK(geometry.relaxed_chord() == 0.08);
-  CHECK(geometry.shortening(fang2021_gait::servo_angle) == doctest::Approx(0.02773));
+  CHECK(geometry.stroke(fang2021_gait::servo_angle) == doctest::Approx(0.02773));
   CHECK(geometry.diameter(0.0) == 0.105);
   CHECK(geometry.diameter(0.02773) == doctest::Approx(0.15513926149102869).epsilon(1e-13));
 
-  const Anchoring<double> pipe = anchoring(geometry, 0.02773, 0.129);
+  const WallContact<double> pipe = wall_contact(geometry, 0.02773, 0.129);
   CHECK(pipe.anchors);
   CHECK(pipe.radial_interference() == doctest::Approx(0.013069630745514347).epsilon(1e-12));
 
-  const Anchoring<double> wide = anchoring(geometry, 0.02773, 0.2);
+  const WallContact<double> wide = wall_contact(geometry, 0.02773, 0.2);
   CHECK_FALSE(wide.anchors);
   CHECK(wide.radial_interference() < 0.0);
-  CHECK_FALSE(anchoring(geometry, 0.003, 0.129).anchors);  // a small stroke: 123.7 mm < 129 mm
-  CHECK(thrown_parameter([&] { (void)anchoring(geometry, 0.02, 0.1); }) == "pipe_diameter");
+  CHECK_FALSE(wall_contact(geometry, 0.003, 0.129).anchors);  // a small stroke: 123.7 mm < 129 mm
+  CHECK(thrown_parameter([&] { (void)wall_contact(geometry, 0.02, 0.1); }) == "pipe_diameter");
+  CHECK(thrown_parameter([&] { (void)wall_contact(geometry, 0.08, 0.129); }) == "dl");
 
   const PipeCrawler<double> in_pipe(Gait<6, 1, 1, 1>{}, geometry, 0.02773, 1.0, 0.129);
   CHECK(in_pipe.anchors());
@@ -477,11 +479,27 @@ TEST_CASE("anchoring in the paper's 129 mm pipe, and no progress in a too-wide p
   // too wide: the library says so (anchors() false, speed 0); the body changes shape in place
   const PipeCrawler<double> lost(Gait<6, 1, 1, 1>{}, geometry, 0.02773, 1.0, 0.2, 0.5);
   CHECK_FALSE(lost.anchors());
-  CHECK_FALSE(lost.kinematics().anchored());
+  CHECK_FALSE(lost.kinematics().anchors());
   CHECK(lost.average_speed() == 0.0);
   for (double t : {1.0, 2.5, 6.0, 60.0}) CHECK(lost.sample(t).mean == 0.0);
   CHECK(std::abs(lost.sample(0.5).head) > 1e-3);  // segments still move
   CHECK(lost.sample(60.0).head == doctest::Approx(0.0).scale(0.02773));
+  CHECK(in_pipe.kinematics().anchors());
+  CHECK(in_pipe.wall_contact().contracted_diameter == geometry.diameter(0.02773));
+  // The 0.1 names still answer, with the same values (deprecated aliases).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+  CHECK(lost.kinematics().anchored() == lost.kinematics().anchors());
+  CHECK(in_pipe.anchoring().pipe_diameter == in_pipe.wall_contact().pipe_diameter);
+  const Anchoring<double> old = anchoring(geometry, 0.02773, 0.2);
+  CHECK(old.radial_interference() == wide.radial_interference());
+  CHECK(geometry.shortening(1.0) == geometry.stroke(1.0));
+  CHECK(belt_bulge_from_shortening(0.08, 0.02) == belt_bulge_from_stroke(0.08, 0.02));
+  const GaitParameters g(8, 1, 2, 3);
+  CHECK(g.anchoring() == g.anchoring_segments());
+  CHECK(g.relaxing() == g.relaxing_segments());
+  static_assert(Gait<8, 1, 2, 3>::anchoring == 2 && Gait<8, 1, 2, 3>::relaxing == 3);
+#pragma GCC diagnostic pop
   CHECK(thrown_parameter([&] {
           (void)PipeCrawler<double>(Gait<6, 1, 1, 1>{}, geometry, 0.02773, 1.0, 0.2, 2.0);
         }) == "efficiency");

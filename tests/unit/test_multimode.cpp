@@ -81,8 +81,8 @@ TEST_CASE("exit event: LinearRamp crossing time is D / (eta V), exactly located"
                                           GaitParameters(7, 1, 1, 2)};
   for (const GaitParameters& g : gaits) {
     CAPTURE(g.segments());
-    CAPTURE(g.anchoring());
-    CAPTURE(g.relaxing());
+    CAPTURE(g.anchoring_segments());
+    CAPTURE(g.relaxing_segments());
     const GaitKinematics<double, LinearRamp> crawl(g, 0.02773, 1.0, 0.6);
     for (double D : {0.0123, 0.1234, 0.5, 1.13}) {
       CAPTURE(D);

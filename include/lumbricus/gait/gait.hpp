@@ -52,10 +52,22 @@ class GaitParameters {
   [[nodiscard]] constexpr int segments() const noexcept { return N_; }
   /// @brief k, the number of driving modules.
   [[nodiscard]] constexpr int modules() const noexcept { return k_; }
-  /// @brief nA, the anchoring segments per module.
-  [[nodiscard]] constexpr int anchoring() const noexcept { return nA_; }
+  /// @brief nA, the anchoring segments per module (those that hold the wall in an actuation).
+  [[nodiscard]] constexpr int anchoring_segments() const noexcept { return nA_; }
   /// @brief nR, the relaxing/contracting segments per module (the wave's step per actuation).
-  [[nodiscard]] constexpr int relaxing() const noexcept { return nR_; }
+  [[nodiscard]] constexpr int relaxing_segments() const noexcept { return nR_; }
+  /// @brief Deprecated name of anchoring_segments() (nA).
+  [[deprecated(
+      "GaitParameters::anchoring() is nA: use anchoring_segments()")]] [[nodiscard]] constexpr int
+  anchoring() const noexcept {
+    return nA_;
+  }
+  /// @brief Deprecated name of relaxing_segments() (nR).
+  [[deprecated(
+      "GaitParameters::relaxing() is nR: use relaxing_segments()")]] [[nodiscard]] constexpr int
+  relaxing() const noexcept {
+    return nR_;
+  }
   /// @brief nA + nR, the contracted segments of one module's block.
   [[nodiscard]] constexpr int block_size() const noexcept { return nA_ + nR_; }
   /// @brief N - k (nA + nR), the numerator of Eq. (11): segments outside every block.
@@ -104,10 +116,15 @@ struct Gait {
   static constexpr int segments = N;
   /// @brief k, the number of driving modules.
   static constexpr int modules = k;
-  /// @brief nA, the anchoring segments per module.
-  static constexpr int anchoring = nA;
+  /// @brief nA, the anchoring segments per module (those that hold the wall in an actuation).
+  static constexpr int anchoring_segments = nA;
   /// @brief nR, the relaxing/contracting segments per module.
-  static constexpr int relaxing = nR;
+  static constexpr int relaxing_segments = nR;
+  /// @brief Deprecated name of anchoring_segments (nA).
+  [[deprecated("Gait::anchoring is nA: use anchoring_segments")]] static constexpr int anchoring =
+      nA;
+  /// @brief Deprecated name of relaxing_segments (nR).
+  [[deprecated("Gait::relaxing is nR: use relaxing_segments")]] static constexpr int relaxing = nR;
   /// @brief Whether the gait moves (N > k (nA + nR)).
   static constexpr bool moves = N > k*(nA + nR);
 
@@ -125,8 +142,8 @@ template <class G>
 concept GaitPolicy = requires {
   { G::segments } -> std::convertible_to<int>;
   { G::modules } -> std::convertible_to<int>;
-  { G::anchoring } -> std::convertible_to<int>;
-  { G::relaxing } -> std::convertible_to<int>;
+  { G::anchoring_segments } -> std::convertible_to<int>;
+  { G::relaxing_segments } -> std::convertible_to<int>;
   { G::parameters() } -> std::same_as<GaitParameters>;
 };
 

@@ -68,7 +68,7 @@ struct CrawlSample {
   Scalar mean;  ///< displacement of the mean of the N segment midpoints [m]
 };
 
-/// @brief Kinematics of a gait with a stroke length dl, an actuation time dt and a stroke
+/// @brief Kinematics of a gait with a stroke dl, an actuation time dt and a stroke
 /// efficiency; immutable, evaluated at any time t >= 0.
 /// @tparam Scalar floating-point type (double, float)
 /// @tparam Profile servo profile policy (`CosineRamp`, `Smoothstep`, `LinearRamp`)
@@ -77,9 +77,9 @@ template <class Scalar = double, class Profile = CosineRamp>
 requires ServoProfile<Profile, Scalar>
 class GaitKinematics {
  public:
-  /// @brief Kinematics of an anchoring gait.
+  /// @brief Kinematics of a gait that anchors (its contracted segments hold the wall).
   /// @param gait the gait (`GaitParameters` or any `Gait<N, k, nA, nR>`)
-  /// @param dl axial deformation of one segment per actuation [m], > 0
+  /// @param dl the stroke: how much one segment shortens (or lengthens) per actuation [m], > 0
   /// @param dt duration of one actuation [s], > 0
   /// @param efficiency stroke efficiency eta in (0, 1]: fraction of each ideal stroke that
   ///        becomes progress (1 = no slip)
@@ -106,20 +106,26 @@ class GaitKinematics {
   [[nodiscard]] const GaitParameters& gait() const noexcept { return schedule_.gait(); }
   /// @brief The gait's schedule.
   [[nodiscard]] const GaitSchedule& schedule() const noexcept { return schedule_; }
-  /// @brief Axial deformation of one segment per actuation dl [m].
+  /// @brief The stroke dl: how much one segment shortens (or lengthens) per actuation [m].
   [[nodiscard]] Scalar dl() const noexcept { return dl_; }
   /// @brief Duration of one actuation dt [s].
   [[nodiscard]] Scalar dt() const noexcept { return dt_; }
   /// @brief Stroke efficiency eta (the value given; 1 for `unanchored`).
   [[nodiscard]] Scalar efficiency() const noexcept { return efficiency_; }
-  /// @brief Whether the anchoring segments hold the wall (false for `unanchored`).
-  [[nodiscard]] bool anchored() const noexcept { return progress_ > Scalar(0); }
+  /// @brief Whether the gait anchors: its anchoring segments hold the wall (false for
+  /// `unanchored`).
+  [[nodiscard]] bool anchors() const noexcept { return progress_ > Scalar(0); }
+  /// @brief Deprecated name of anchors().
+  [[deprecated("GaitKinematics::anchored() is now anchors()")]] [[nodiscard]] bool anchored()
+      const noexcept {
+    return anchors();
+  }
 
   /// @brief Period T = (N / nR) dt [s]. @note Eq. (11) of the paper.
   [[nodiscard]] Scalar period() const { return gait_period(gait(), dt_); }
   /// @brief Ideal (no-slip) average speed of Eq. (11) [m/s]. @note Eq. (11) of the paper.
   [[nodiscard]] Scalar ideal_speed() const noexcept { return step_ / dt_; }
-  /// @brief Average speed including the losses, eta V (0 when unanchored) [m/s].
+  /// @brief Average speed including the losses, eta V (0 for `unanchored`) [m/s].
   [[nodiscard]] Scalar average_speed() const noexcept { return progress_ * step_ / dt_; }
 
   /// @brief Displacement of the mean of the segment midpoints at time t [m]:

@@ -48,7 +48,7 @@ class GaitSchedule {
   /// @brief Number of actuations after which the whole schedule repeats,
   /// N / gcd(N, nR): one period T = (N / nR) dt when nR divides N, else nR / gcd(N, nR) periods.
   [[nodiscard]] constexpr std::int64_t actuations_per_cycle() const noexcept {
-    return gait_.segments() / std::gcd(gait_.segments(), gait_.relaxing());
+    return gait_.segments() / std::gcd(gait_.segments(), gait_.relaxing_segments());
   }
 
   /// @brief First (head-most) segment of module m's contracted block at the start of actuation n.
@@ -104,8 +104,8 @@ class GaitSchedule {
   [[nodiscard]] constexpr SegmentState state_unchecked(int segment,
                                                        std::int64_t actuation) const noexcept {
     const int offset = offset_in_block(segment, actuation);
-    const int nR = gait_.relaxing();
-    if (offset >= nR && offset < nR + gait_.anchoring()) return SegmentState::anchored;
+    const int nR = gait_.relaxing_segments();
+    if (offset >= nR && offset < nR + gait_.anchoring_segments()) return SegmentState::anchored;
     const bool now = offset < gait_.block_size();
     const bool next = contracted_unchecked(segment, actuation + 1);
     if (now && !next) return SegmentState::elongating;
@@ -118,7 +118,7 @@ class GaitSchedule {
                                                     std::int64_t actuation) const noexcept {
     const std::int64_t N = gait_.segments();
     const std::int64_t origin = static_cast<std::int64_t>(module) * N / gait_.modules();
-    return static_cast<int>((origin + (actuation % N) * gait_.relaxing()) % N);
+    return static_cast<int>((origin + (actuation % N) * gait_.relaxing_segments()) % N);
   }
 
   // Offset of segment j behind the start of the block that contains it, or the smallest offset

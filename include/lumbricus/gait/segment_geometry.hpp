@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// @brief Segment geometry (a reconstruction, docs/theory.md section 7): servo angle -> cord pull
-/// -> axial shortening -> radial bulge of the spring-steel belts.
+/// -> the stroke dl (how much the segment shortens) -> radial bulge of the spring-steel belts.
 ///
 /// Each belt of length s (80 mm) is modelled as an inextensible circular arc over the segment's
 /// chord c (the axial distance between the segment's two plates). With theta the arc's half
@@ -28,24 +28,23 @@
 
 namespace lumbricus {
 
-/// @brief Half angle theta of the belt arc for a relative shortening e = (s - c) / s, the root
+/// @brief Half angle theta of the belt arc for a stroke ratio e = dl / s = (s - c) / s, the root
 /// in [0, pi) of 1 - sin(theta)/theta = e.
 ///
 /// Safeguarded Newton iteration (bracket [0, pi], bisection when a step leaves it) from the
 /// series guess theta^2 = 6 e + 9/5 e^2 + 144/175 e^3; the residual is summed as a series for
 /// theta < 0.25, so the result keeps full relative precision down to e -> 0 (e = 0 gives 0).
-/// @param shortening_ratio e = dl / s, in [0, 1) (1 would fold the belt into a circle)
+/// @param stroke_ratio e = dl / s, in [0, 1) (1 would fold the belt into a circle)
 /// @return theta [rad]
-/// @throws invalid_parameter naming "shortening_ratio"
+/// @throws invalid_parameter naming "stroke_ratio"
 template <class Scalar = double>
-[[nodiscard]] Scalar belt_half_angle(Scalar shortening_ratio) {
+[[nodiscard]] Scalar belt_half_angle(Scalar stroke_ratio) {
   using std::abs;
-  const Scalar e = shortening_ratio;
-  detail::require_non_negative(e, "shortening_ratio");
+  const Scalar e = stroke_ratio;
+  detail::require_non_negative(e, "stroke_ratio");
   if (!(e < Scalar(1)))
-    throw invalid_parameter(
-        "shortening_ratio",
-        "must be below 1: the chord must stay positive (got " + detail::to_string_value(e) + ")");
+    throw invalid_parameter("stroke_ratio", "must be below 1: the chord must stay positive (got " +
+                                                detail::to_string_value(e) + ")");
   if (e == Scalar(0)) return Scalar(0);
   const Scalar pi(3.14159265358979323846);
   Scalar lo(0);
@@ -54,13 +53,13 @@ template <class Scalar = double>
   if (!(theta < hi)) theta = Scalar(0.5) * (lo + hi);
   const Scalar tolerance = Scalar(4) * std::numeric_limits<Scalar>::epsilon();
   for (int iteration = 0; iteration < 100; ++iteration) {
-    const Scalar residual = detail::belt_shortening_ratio(theta) - e;
+    const Scalar residual = detail::belt_stroke_ratio(theta) - e;
     if (residual == Scalar(0)) return theta;
     if (residual > Scalar(0))
       hi = theta;
     else
       lo = theta;
-    const Scalar step = residual / detail::belt_shortening_ratio_derivative(theta);
+    const Scalar step = residual / detail::belt_stroke_ratio_derivative(theta);
     const Scalar next = theta - step;
     if (abs(step) <= tolerance * theta) return (next >= lo && next <= hi) ? next : theta;
     theta = (next > lo && next < hi) ? next : Scalar(0.5) * (lo + hi);
@@ -68,25 +67,32 @@ template <class Scalar = double>
   return theta;
 }
 
-/// @brief Radial bulge of a belt of length s shortened by dl (chord s - dl), computed from the
-/// shortening directly so that a tiny dl keeps full precision.
+/// @brief Radial bulge of a belt of length s for the stroke dl (chord s - dl), computed from
+/// the stroke directly so that a tiny dl keeps full precision.
 /// @param belt_length s [m], > 0
-/// @param shortening dl [m], in [0, s)
+/// @param dl the stroke [m], in [0, s)
 /// @return h [m]
-/// @throws invalid_parameter naming "belt_length" or "shortening"
+/// @throws invalid_parameter naming "belt_length" or "dl"
 template <class Scalar = double>
-[[nodiscard]] Scalar belt_bulge_from_shortening(Scalar belt_length, Scalar shortening) {
+[[nodiscard]] Scalar belt_bulge_from_stroke(Scalar belt_length, Scalar dl) {
   detail::require_positive(belt_length, "belt_length");
-  detail::require_non_negative(shortening, "shortening");
-  if (!(shortening < belt_length))
-    throw invalid_parameter("shortening", "must be below the belt length " +
-                                              detail::to_string_value(belt_length) + " m (got " +
-                                              detail::to_string_value(shortening) + ")");
+  detail::require_non_negative(dl, "dl");
+  if (!(dl < belt_length))
+    throw invalid_parameter("dl", "must be below the belt length " +
+                                      detail::to_string_value(belt_length) + " m (got " +
+                                      detail::to_string_value(dl) + ")");
   using std::sin;
-  const Scalar theta = belt_half_angle(shortening / belt_length);
+  const Scalar theta = belt_half_angle(dl / belt_length);
   if (theta == Scalar(0)) return Scalar(0);
   const Scalar half = sin(Scalar(0.5) * theta);
   return belt_length * half * half / theta;
+}
+
+/// @brief Deprecated name of belt_bulge_from_stroke() (the stroke dl was called "shortening").
+template <class Scalar = double>
+[[deprecated("use belt_bulge_from_stroke(belt_length, dl)")]] [[nodiscard]] Scalar
+belt_bulge_from_shortening(Scalar belt_length, Scalar dl) {
+  return belt_bulge_from_stroke(belt_length, dl);
 }
 
 /// @brief Radial bulge h of an inextensible belt of length s over a chord c,
@@ -105,11 +111,11 @@ template <class Scalar = double>
     throw invalid_parameter(
         "chord", "must not exceed the belt length " + detail::to_string_value(belt_length) +
                      " m: the belt is inextensible (got " + detail::to_string_value(chord) + ")");
-  return belt_bulge_from_shortening(belt_length, belt_length - chord);
+  return belt_bulge_from_stroke(belt_length, belt_length - chord);
 }
 
-/// @brief Cord pulled in by the servo drum, dl = r_drum * angle (145 deg on the paper's
-/// 10.96 mm drum gives 27.73 mm).
+/// @brief Cord pulled in by the servo drum, which is the stroke dl = r_drum * angle (145 deg on
+/// the paper's 10.96 mm drum gives 27.73 mm).
 /// @param drum_radius r_drum [m], > 0
 /// @param servo_angle actuation angle [rad], >= 0
 /// @return dl [m]
@@ -147,36 +153,42 @@ class SegmentGeometry {
   /// reconstruction choice).
   [[nodiscard]] Scalar relaxed_chord() const noexcept { return belt_length_; }
 
-  /// @brief Axial shortening dl for a servo angle [rad] -> [m], dl = r_drum * angle.
+  /// @brief The stroke dl for a servo angle [rad] -> [m], dl = r_drum * angle.
   /// @throws invalid_parameter naming "servo_angle"
-  [[nodiscard]] Scalar shortening(Scalar servo_angle) const {
+  [[nodiscard]] Scalar stroke(Scalar servo_angle) const {
     return cord_pull(drum_radius_, servo_angle);
   }
-  /// @brief Chord of a segment shortened by dl [m], c = s - dl.
-  /// @throws invalid_parameter naming "shortening" unless 0 <= dl < s
-  [[nodiscard]] Scalar chord(Scalar shortening) const {
-    check_shortening(shortening);
-    return belt_length_ - shortening;
+  /// @brief Deprecated name of stroke().
+  [[deprecated(
+      "SegmentGeometry::shortening(servo_angle) is now stroke(servo_angle)")]] [[nodiscard]] Scalar
+  shortening(Scalar servo_angle) const {
+    return stroke(servo_angle);
   }
-  /// @brief Radial bulge h(s - dl) - h(s) = h(s - dl) of a segment shortened by dl [m].
-  /// @throws invalid_parameter naming "shortening" unless 0 <= dl < s
-  [[nodiscard]] Scalar bulge(Scalar shortening) const {
-    check_shortening(shortening);
-    return belt_bulge_from_shortening(belt_length_, shortening);
+  /// @brief Chord of a segment contracted by the stroke dl [m], c = s - dl.
+  /// @throws invalid_parameter naming "dl" unless 0 <= dl < s
+  [[nodiscard]] Scalar chord(Scalar dl) const {
+    check_stroke(dl);
+    return belt_length_ - dl;
   }
-  /// @brief Outer diameter of a segment shortened by dl [m], D_relaxed + 2 h.
-  /// @throws invalid_parameter naming "shortening" unless 0 <= dl < s
-  [[nodiscard]] Scalar diameter(Scalar shortening) const {
-    return relaxed_diameter_ + Scalar(2) * bulge(shortening);
+  /// @brief Radial bulge h(s - dl) - h(s) = h(s - dl) of a segment contracted by the stroke dl
+  /// [m]. @throws invalid_parameter naming "dl" unless 0 <= dl < s
+  [[nodiscard]] Scalar bulge(Scalar dl) const {
+    check_stroke(dl);
+    return belt_bulge_from_stroke(belt_length_, dl);
+  }
+  /// @brief Outer diameter of a segment contracted by the stroke dl [m], D_relaxed + 2 h.
+  /// @throws invalid_parameter naming "dl" unless 0 <= dl < s
+  [[nodiscard]] Scalar diameter(Scalar dl) const {
+    return relaxed_diameter_ + Scalar(2) * bulge(dl);
   }
 
  private:
-  void check_shortening(Scalar shortening) const {
-    detail::require_non_negative(shortening, "shortening");
-    if (!(shortening < belt_length_))
-      throw invalid_parameter("shortening", "must be below the belt length " +
-                                                detail::to_string_value(belt_length_) + " m (got " +
-                                                detail::to_string_value(shortening) + ")");
+  void check_stroke(Scalar dl) const {
+    detail::require_non_negative(dl, "dl");
+    if (!(dl < belt_length_))
+      throw invalid_parameter("dl", "must be below the belt length " +
+                                        detail::to_string_value(belt_length_) + " m (got " +
+                                        detail::to_string_value(dl) + ")");
   }
 
   Scalar belt_length_;

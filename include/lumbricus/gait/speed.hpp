@@ -19,7 +19,7 @@ namespace lumbricus {
 template <class Scalar = double>
 [[nodiscard]] Scalar gait_period(const GaitParameters& gait, Scalar dt) {
   detail::require_positive(dt, "dt");
-  return static_cast<Scalar>(gait.segments()) / static_cast<Scalar>(gait.relaxing()) * dt;
+  return static_cast<Scalar>(gait.segments()) / static_cast<Scalar>(gait.relaxing_segments()) * dt;
 }
 
 /// @brief Ideal (no-slip) progress of the body in one actuation,
@@ -27,14 +27,14 @@ template <class Scalar = double>
 /// With no slip the mean of the segment midpoints advances exactly this much in every
 /// actuation (not only on average over a period).
 /// @param gait the gait
-/// @param dl axial deformation of one segment per actuation [m], > 0
+/// @param dl the stroke: how much one segment shortens (or lengthens) per actuation [m], > 0
 /// @return the displacement per actuation [m] (0 for the standing gait N = k (nA + nR))
 /// @throws invalid_parameter naming "dl"
 /// @note Eq. (11) of the paper, times dt.
 template <class Scalar = double>
 [[nodiscard]] Scalar displacement_per_actuation(const GaitParameters& gait, Scalar dl) {
   detail::require_positive(dl, "dl");
-  return static_cast<Scalar>(gait.relaxing()) * static_cast<Scalar>(gait.free_segments()) /
+  return static_cast<Scalar>(gait.relaxing_segments()) * static_cast<Scalar>(gait.free_segments()) /
          static_cast<Scalar>(gait.segments()) * dl;
 }
 
@@ -42,7 +42,7 @@ template <class Scalar = double>
 /// @f[ \bar V = \frac{N - k(n_A + n_R)}{N / n_R}\,\frac{\Delta l}{\Delta t} @f]
 /// (1.849 cm/s for N = 6, (k, nA, nR) = (1, 1, 1), dl = 2.773 cm, dt = 1 s).
 /// @param gait the gait
-/// @param dl axial deformation of one segment per actuation [m], > 0
+/// @param dl the stroke: how much one segment shortens (or lengthens) per actuation [m], > 0
 /// @param dt duration of one actuation [s], > 0
 /// @return the average speed [m/s], forward positive
 /// @throws invalid_parameter naming "dl" or "dt"

@@ -13,7 +13,7 @@ inline constexpr double belt_series_threshold = 0.25;
 
 /// g(theta) = 1 - sin(theta)/theta = (s - c)/s, accurate for every theta in [0, pi].
 template <class Scalar>
-[[nodiscard]] Scalar belt_shortening_ratio(Scalar theta) {
+[[nodiscard]] Scalar belt_stroke_ratio(Scalar theta) {
   using std::sin;
   if (theta < Scalar(belt_series_threshold)) {
     const Scalar u = theta * theta;
@@ -27,7 +27,7 @@ template <class Scalar>
 
 /// g'(theta) = (sin(theta) - theta cos(theta)) / theta^2.
 template <class Scalar>
-[[nodiscard]] Scalar belt_shortening_ratio_derivative(Scalar theta) {
+[[nodiscard]] Scalar belt_stroke_ratio_derivative(Scalar theta) {
   using std::cos;
   using std::sin;
   if (theta < Scalar(belt_series_threshold)) {

@@ -19,7 +19,8 @@ namespace lumbricus::presets::fang2021_gait {
 
 /// @brief N, the robot's segments (six servo-driven segments).
 inline constexpr int segments = 6;
-/// @brief dl, axial deformation of one segment per actuation [m] (2.773 cm, Eq. (11) data).
+/// @brief The stroke dl: how much one segment shortens per actuation [m] (2.773 cm, Eq. (11)
+/// data).
 inline constexpr double stroke = 0.02773;
 /// @brief dt, duration of one actuation [s] ("per second to change the state").
 inline constexpr double actuation_time = 1.0;
