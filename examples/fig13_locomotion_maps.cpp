@@ -84,8 +84,8 @@ void summarise(const TurningMap& map, double seconds, unsigned threads, const ch
   const auto& tl = map.at(0, map.F_R.size() - 1);
   const auto& br = map.at(map.F_L.size() - 1, 0);
   std::printf("      library: F_L = %g, F_R = %g turns %s; F_L = %g, F_R = %g turns %s\n", tl.F_L,
-              tl.F_R, to_string(tl.turning.direction), br.F_L, br.F_R,
-              to_string(br.turning.direction));
+              tl.F_R, std::string(to_string(tl.turning.direction)).c_str(), br.F_L, br.F_R,
+              std::string(to_string(br.turning.direction)).c_str());
   std::printf("  sample cells (F_L, F_R) -> speed [m/s], diameter [m], LD, category:\n");
   for (std::size_t iL = 0; iL < map.F_L.size();
        iL += std::max<std::size_t>(1, map.F_L.size() / 4)) {
@@ -94,7 +94,8 @@ void summarise(const TurningMap& map, double seconds, unsigned threads, const ch
       const auto& c = map.at(iL, iR);
       std::printf("    (%6.2f, %6.2f) -> %8.4f  %10.4g  %8.4g  %s %s\n", c.F_L, c.F_R,
                   c.turning.speed, c.turning.diameter, c.turning.log10_diameter,
-                  to_string(c.turning.category), to_string(c.turning.direction));
+                  std::string(to_string(c.turning.category)).c_str(),
+                  std::string(to_string(c.turning.direction)).c_str());
     }
   }
 }

@@ -22,7 +22,8 @@ namespace {
 void report(const char* title, const IdentificationResult& r, const Damping<double>* reference) {
   std::printf("\n%s\n", title);
   if (!r.ok()) {
-    std::printf("  refused (%s): %s\n", to_string(r.status), r.message.c_str());
+    std::printf("  refused (%s): %s\n", std::string(to_string(r.status)).c_str(),
+                r.message.c_str());
     return;
   }
   std::printf("  %-8s %14s %14s %12s %12s\n", "coef", "identified", "reference", "rel. diff",

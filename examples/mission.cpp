@@ -121,8 +121,8 @@ int main(int argc, char** argv) {
   const closed_loop::Result& r = *run;
   closed_loop::warn_roll("mission", o, r);
   std::cout << "model: " << o.model << ", actuators " << o.actuators << ", guidance "
-            << (o.guidance.law == lumbricus::control::GuidanceLaw::los ? "los" : "ilos")
-            << ", speed " << *o.speed << " m/s" << (o.seed ? ", sensor noise" : "") << '\n';
+            << lumbricus::control::to_string(o.guidance.law) << ", speed " << *o.speed << " m/s"
+            << (o.seed ? ", sensor noise" : "") << '\n';
   std::size_t first_missed = o.waypoints.size();
   for (std::size_t i = 0; i < o.waypoints.size(); ++i) {
     const auto& w = o.waypoints[i];

@@ -52,5 +52,5 @@ set key below
 cat(c) = strcol(10)
 plot "${p}fig13bc.csv" skip 1 using 1:2:(cat(0) eq "circle" ? \$9 : (cat(0) eq "straight" ? hi : lo)) with image notitle, \
      "" skip 1 using 1:(strcol(10) eq "straight" ? \$2 : 1/0) with points pt 5 ps 1.2 lc rgb "black" title "infinite LD (F_L = F_R)", \
-     "" skip 1 using 1:(strcol(10) eq "spin" ? \$2 : 1/0) with points pt 5 ps 1.2 lc rgb "white" title "infinitesimal LD (F_L = -F_R)"
+     "" skip 1 using 1:(strcol(10) eq "spinning" ? \$2 : 1/0) with points pt 5 ps 1.2 lc rgb "white" title "infinitesimal LD (F_L = -F_R)"
 GP

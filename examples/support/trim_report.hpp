@@ -22,10 +22,10 @@ template <class Model>
   using namespace lumbricus::analysis;
   std::vector<std::string> out;
   if (r.status == TrimStatus::no_steady_state || r.status == TrimStatus::not_converged) {
-    out.push_back(std::string("no steady state found (") + to_string(r.status) + "): " + r.message);
+    out.push_back("no steady state found (" + std::string(to_string(r.status)) + "): " + r.message);
     return out;
   }
-  out.push_back(std::string("steady state: ") + to_string(r.status) + " after " +
+  out.push_back("steady state: " + std::string(to_string(r.status)) + " after " +
                 std::to_string(r.iterations) +
                 " iterations, |nu_dot| = " + fmt(r.residual_norm, 3));
   if (r.status == TrimStatus::not_stationary)

@@ -36,5 +36,5 @@ for ax, data, title, unit in ((axes[1], m.speed, "(b) tangential speed", "m/s"),
 fig.tight_layout()
 fig.savefig(os.path.join(out, "fig13.png"), dpi=100)
 print(f"max speed {m.speed.max():.3f} m/s; straight cells {(m.category == 'straight').sum()}, "
-      f"spinning cells {(m.category == 'spin').sum()}")
+      f"spinning cells {(m.category == 'spinning').sum()}")
 print("wrote", os.path.join(out, "fig13.png"))

@@ -135,7 +135,7 @@ void bind_analysis(py::module_& m) {
                       "there is none. Velocities body frame [m/s, rad/s]; the Jacobian "
                       "d(nu_a_dot)/d(nu_a) [1/s] of the active velocity equations.")
       .def_readonly("status", &TrimOut::status,
-                    "'converged', 'no steady state', 'not converged' or 'not stationary'")
+                    "'converged', 'no_steady_state', 'not_converged' or 'not_stationary'")
       .def_property_readonly(
           "converged", [](const TrimOut& t) { return t.status == "converged"; },
           "True for a usable steady state")
@@ -311,7 +311,7 @@ Returns a TrimResult; raises ValueError for non-finite forces or bad options.)")
                  "the trials do not determine them.")
       .def_property_readonly(
           "status", [](const IR& r) { return analysis::to_string(r.status); },
-          "'ok', 'underdetermined' or 'rank deficient'")
+          "'ok', 'underdetermined', 'rank_deficient' or 'not_finite'")
       .def_property_readonly("ok", &IR::ok, "True when the coefficients were determined")
       .def_readonly("message", &IR::message, "the reason when not ok")
       .def_readonly("names", &IR::names, "fitted coefficients, paper names")

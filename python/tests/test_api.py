@@ -122,7 +122,7 @@ def test_turning_map_shapes_and_regions():
             if fl == fr and fl != 0:
                 assert m.category[iR, iL] == "straight" and m.log10_diameter[iR, iL] == np.inf
             if fl == -fr and fl != 0:
-                assert m.category[iR, iL] == "spin" and m.log10_diameter[iR, iL] == -np.inf
+                assert m.category[iR, iL] == "spinning" and m.log10_diameter[iR, iL] == -np.inf
     # Mirror symmetry: swapping F_L and F_R mirrors the turn, the speed is the same.
     sq = lb.turning_map("surge-yaw", FL, FL)
     np.testing.assert_array_equal(sq.speed, sq.speed.T)

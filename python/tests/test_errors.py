@@ -161,7 +161,7 @@ def test_analysis_errors():
     raises_invalid("trials", lb.identify_damping, m, [], ["X_uu"])
     raises_invalid("equations", lb.SteadyTrial, [1, 1, 0, 0], np.zeros(6), [True])
     r = lb.identify_damping(m, trials * 2, ["X_u", "X_uu"])
-    assert not r.ok and r.status == "rank deficient"
+    assert not r.ok and r.status == "rank_deficient"
     raises_invalid("X_u", r.value, "X_u")
 
 

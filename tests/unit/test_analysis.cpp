@@ -9,6 +9,8 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include <lumbricus/analysis.hpp>
@@ -180,7 +182,7 @@ TEST_CASE("no steady state: a net load in an undamped DOF is reported, not a num
   CHECK(t.status == TrimStatus::no_steady_state);
   CHECK_FALSE(t.converged());
   CHECK(contains(t.message, "DOF u"));
-  CHECK(contains(joined(format_trim(t)), "no steady state"));
+  CHECK(contains(joined(format_trim(t)), "no steady state found (no_steady_state)"));
   // SurgeYaw with no yaw damping: the yaw row has no steady state, the surge row does.
   Damping<double> d2 = presets::fang2021_damping();
   d2.N_r_absr = 0;
@@ -340,7 +342,7 @@ TEST_CASE(
       csv.rfind("F_L,F_R,status,u,v,r,speed,diameter,log10_diameter,category,direction,stability\n",
                 0) == 0);
   CHECK(contains(csv, ",inf,inf,straight,"));
-  CHECK(contains(csv, ",0,-inf,spin,"));
+  CHECK(contains(csv, ",0,-inf,spinning,"));
   CHECK_FALSE(contains(csv, "nan"));
   CHECK(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')) == n * n + 1);
   CHECK_THROWS_AS(write_csv("/nonexistent-dir/x.csv", map), invalid_parameter);
@@ -555,4 +557,39 @@ TEST_CASE("hydrostatic trim: pitch and roll with BG != 0 against the hand-comput
     CHECK(t.eigenvalues.real().maxCoeff() < 0.0);
     CHECK(t.stability == Stability::unstable);
   }
+}
+
+namespace {
+// One to_string idiom: constexpr, noexcept, std::string_view, spelled like the enumerator.
+template <class E>
+constexpr bool one_idiom(E e, std::string_view spelled) {
+  static_assert(std::is_same_v<decltype(to_string(e)), std::string_view>);
+  static_assert(noexcept(to_string(e)));
+  return to_string(e) == spelled;
+}
+static_assert(one_idiom(TrimStatus::no_steady_state, "no_steady_state"));
+static_assert(one_idiom(TrimStatus::not_converged, "not_converged"));
+static_assert(one_idiom(TrimStatus::not_stationary, "not_stationary"));
+static_assert(one_idiom(TurnCategory::not_applicable, "not_applicable"));
+static_assert(one_idiom(TurnCategory::at_rest, "at_rest"));
+static_assert(one_idiom(TurnCategory::spinning, "spinning"));
+static_assert(one_idiom(TurnDirection::left, "left"));
+static_assert(one_idiom(Stability::marginal, "marginal"));
+static_assert(one_idiom(IdentificationStatus::rank_deficient, "rank_deficient"));
+static_assert(one_idiom(IdentificationStatus::not_finite, "not_finite"));
+static_assert(one_idiom(SegmentState::idle_elongated, "idle_elongated"));
+static_assert(one_idiom(Mode::expanding, "expanding"));
+static_assert(one_idiom(control::GuidanceLaw::ilos, "ilos"));
+}  // namespace
+
+TEST_CASE("to_string: one idiom, the enumerator's spelling, also in the map CSV") {
+  // A spinning cell of the Fig. 13 map is written as the enumerator: "spinning", not "spin".
+  const TurningMap map = turning_map(SurgeYaw<>(robot()), {-5.0, 5.0}, {-5.0, 5.0});
+  const TurningMapCell& spin = map.at(1, 0);  // F_L = 5, F_R = -5
+  REQUIRE(spin.turning.category == TurnCategory::spinning);
+  const std::string path = lumbricus::test::tmp_path("to_string_map.csv");
+  write_csv(path, map);
+  const std::string text = lumbricus::test::read_file(path);
+  CHECK(text.find(",spinning,right,") != std::string::npos);
+  CHECK(text.find(' ') == std::string::npos);  // every text field is one word
 }

@@ -103,15 +103,17 @@ enum class IdentificationStatus {
   not_finite,       ///< the equations or the solution overflow the scalar (extreme trials)
 };
 
-/// @brief Name of an identification status.
-[[nodiscard]] inline const char* to_string(IdentificationStatus s) {
+/// @brief Name of an identification status, spelled like the enumerator ("ok",
+/// "underdetermined", "rank_deficient", "not_finite"; "invalid" for a value outside the
+/// enumeration).
+[[nodiscard]] constexpr std::string_view to_string(IdentificationStatus s) noexcept {
   switch (s) {
     case IdentificationStatus::ok: return "ok";
     case IdentificationStatus::underdetermined: return "underdetermined";
-    case IdentificationStatus::rank_deficient: return "rank deficient";
-    case IdentificationStatus::not_finite: return "not finite";
+    case IdentificationStatus::rank_deficient: return "rank_deficient";
+    case IdentificationStatus::not_finite: return "not_finite";
   }
-  return "?";
+  return "invalid";
 }
 
 /// @brief Options of identify_damping().

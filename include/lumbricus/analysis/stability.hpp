@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <complex>
+#include <string_view>
 
 #include <lumbricus/core/types.hpp>
 
@@ -20,15 +21,16 @@ enum class Stability {
   unknown,   ///< not computed (no steady state)
 };
 
-/// @brief Name of a stability class.
-[[nodiscard]] inline const char* to_string(Stability s) {
+/// @brief Name of a stability class, spelled like the enumerator ("stable", "marginal",
+/// "unstable", "unknown"; "invalid" for a value outside the enumeration).
+[[nodiscard]] constexpr std::string_view to_string(Stability s) noexcept {
   switch (s) {
     case Stability::stable: return "stable";
     case Stability::marginal: return "marginal";
     case Stability::unstable: return "unstable";
     case Stability::unknown: return "unknown";
   }
-  return "?";
+  return "invalid";
 }
 namespace detail {
 

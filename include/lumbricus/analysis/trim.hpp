@@ -12,6 +12,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -104,15 +105,16 @@ struct TrimResult {
   [[nodiscard]] bool converged() const { return status == TrimStatus::converged; }
 };
 
-/// @brief Name of a status ("converged", "no steady state", ...).
-[[nodiscard]] inline const char* to_string(TrimStatus s) {
+/// @brief Name of a status, spelled like the enumerator ("converged", "no_steady_state",
+/// "not_converged", "not_stationary"; "invalid" for a value outside the enumeration).
+[[nodiscard]] constexpr std::string_view to_string(TrimStatus s) noexcept {
   switch (s) {
     case TrimStatus::converged: return "converged";
-    case TrimStatus::no_steady_state: return "no steady state";
-    case TrimStatus::not_converged: return "not converged";
-    case TrimStatus::not_stationary: return "not stationary";
+    case TrimStatus::no_steady_state: return "no_steady_state";
+    case TrimStatus::not_converged: return "not_converged";
+    case TrimStatus::not_stationary: return "not_stationary";
   }
-  return "?";
+  return "invalid";
 }
 namespace detail {
 

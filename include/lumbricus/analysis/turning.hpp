@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string_view>
 
 #include <lumbricus/core/types.hpp>
 
@@ -71,25 +72,27 @@ struct TurningState {
   return t;
 }
 
-/// @brief Name of a turning category ("circle", "straight", ...).
-[[nodiscard]] inline const char* to_string(TurnCategory c) {
+/// @brief Name of a turning category, spelled like the enumerator ("not_applicable", "at_rest",
+/// "straight", "spinning", "circle"; "invalid" for a value outside the enumeration).
+[[nodiscard]] constexpr std::string_view to_string(TurnCategory c) noexcept {
   switch (c) {
-    case TurnCategory::not_applicable: return "n/a";
-    case TurnCategory::at_rest: return "rest";
+    case TurnCategory::not_applicable: return "not_applicable";
+    case TurnCategory::at_rest: return "at_rest";
     case TurnCategory::straight: return "straight";
-    case TurnCategory::spinning: return "spin";
+    case TurnCategory::spinning: return "spinning";
     case TurnCategory::circle: return "circle";
   }
-  return "?";
+  return "invalid";
 }
-/// @brief Name of a turning direction ("left", "right", "none").
-[[nodiscard]] inline const char* to_string(TurnDirection d) {
+/// @brief Name of a turning direction, spelled like the enumerator ("none", "left", "right";
+/// "invalid" for a value outside the enumeration).
+[[nodiscard]] constexpr std::string_view to_string(TurnDirection d) noexcept {
   switch (d) {
     case TurnDirection::none: return "none";
     case TurnDirection::left: return "left";
     case TurnDirection::right: return "right";
   }
-  return "?";
+  return "invalid";
 }
 
 }  // namespace lumbricus::analysis

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <lumbricus/control/autopilot.hpp>
@@ -26,6 +27,16 @@ struct Waypoint {
 
 /// @brief LOS or integral LOS.
 enum class GuidanceLaw { los, ilos };
+
+/// @brief Name of a guidance law, spelled like the enumerator ("los", "ilos"; "invalid" for a
+/// value outside the enumeration).
+[[nodiscard]] constexpr std::string_view to_string(GuidanceLaw law) noexcept {
+  switch (law) {
+    case GuidanceLaw::los: return "los";
+    case GuidanceLaw::ilos: return "ilos";
+  }
+  return "invalid";
+}
 
 /// @brief Settings of LineOfSight.
 struct GuidanceSettings {

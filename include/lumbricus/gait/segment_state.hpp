@@ -16,16 +16,18 @@ enum class SegmentState {
                     ///< itself or its neighbour, i.e. N < k (nA + 2 nR))
 };
 
-/// @brief Lower-case name of a state ("anchored", "elongating", ...).
+/// @brief Name of a state, spelled like the enumerator ("anchored", "elongating",
+/// "contracting", "idle_elongated", "idle_contracted"; "invalid" for a value outside the
+/// enumeration).
 [[nodiscard]] constexpr std::string_view to_string(SegmentState state) noexcept {
   switch (state) {
     case SegmentState::anchored: return "anchored";
     case SegmentState::elongating: return "elongating";
     case SegmentState::contracting: return "contracting";
-    case SegmentState::idle_elongated: return "idle elongated";
-    case SegmentState::idle_contracted: return "idle contracted";
+    case SegmentState::idle_elongated: return "idle_elongated";
+    case SegmentState::idle_contracted: return "idle_contracted";
   }
-  return "unknown";
+  return "invalid";
 }
 
 /// @brief Whether a segment in this state is contracted at the start of the actuation.

@@ -146,9 +146,9 @@ void write_csv(const std::string& path, const TransitionTrajectory<Scalar>& traj
 /// `F_L,F_R,status,u,v,r,speed,diameter,log10_diameter,category,direction,stability`:
 /// forces [N], u and v [m/s], r [rad/s], speed = sqrt(u^2 + v^2) [m/s] (Fig. 13b), diameter
 /// [m] and log10_diameter (Fig. 13c), `inf` / `-inf` in the straight (infinite) and spin
-/// (infinitesimal) regions, category (circle, straight, spin, rest, n/a), direction (left,
-/// right, none), stability (stable, marginal, unstable, unknown), status (converged, no
-/// steady state, ...).
+/// (infinitesimal) regions, category (circle, straight, spinning, at_rest, not_applicable),
+/// direction (left, right, none), stability (stable, marginal, unstable, unknown), status
+/// (converged, no_steady_state, not_converged, not_stationary): the to_string names.
 /// @param path file name @param map the map
 /// @throws invalid_parameter("path", ...) when the file cannot be opened; io_error naming the
 /// file when writing or closing it fails

@@ -14,14 +14,15 @@ enum class Mode : int {
   swimming = 2,   ///< propellers expanded, the swimming model moves the robot
 };
 
-/// @brief The mode's name as written in CSV files: "crawling", "expanding" or "swimming".
+/// @brief The mode's name as written in CSV files, spelled like the enumerator: "crawling",
+/// "expanding" or "swimming" ("invalid" for a value outside the enumeration).
 [[nodiscard]] constexpr std::string_view to_string(Mode mode) noexcept {
   switch (mode) {
     case Mode::crawling: return "crawling";
     case Mode::expanding: return "expanding";
     case Mode::swimming: return "swimming";
   }
-  return "unknown";
+  return "invalid";
 }
 
 }  // namespace lumbricus
