@@ -11,6 +11,7 @@
 
 // Counts every global operator new (program-wide, valid under ASan too).
 #include "../support/allocation_counter.hpp"
+#include "../support/type_names.hpp"
 
 using namespace lumbricus;
 

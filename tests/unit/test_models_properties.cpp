@@ -6,6 +6,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "../support/models.hpp"
+#include "../support/type_names.hpp"
 
 using namespace lumbricus;
 using namespace lumbricus::test;

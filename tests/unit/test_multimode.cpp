@@ -14,6 +14,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "../support/type_names.hpp"
+
 // Counts heap allocations, to show that sampling does not allocate (the main comes linked in).
 #include "../../examples/support/paper_transition.hpp"
 #include "../support/allocation_counter.hpp"
@@ -296,13 +298,7 @@ TEST_CASE("transition: forces from a callable f(t), adaptive steppers") {
   CHECK(dense.samples.back().u == doctest::Approx(plain.samples.back().u).epsilon(1e-8));
 }
 
-TYPE_TO_STRING(Surge<double>);
-TYPE_TO_STRING(SurgeYaw<double>);
-TYPE_TO_STRING(Planar<double>);
-TYPE_TO_STRING(Vertical<double>);
-TYPE_TO_STRING(SixDof<double>);
 using QuaternionSixDof = SixDof<double, QuaternionAttitude>;
-TYPE_TO_STRING(QuaternionSixDof);
 
 TEST_CASE_TEMPLATE("transition: any swimming model with surge", M, Surge<double>, SurgeYaw<double>,
                    Planar<double>, Vertical<double>, SixDof<double>, QuaternionSixDof) {
