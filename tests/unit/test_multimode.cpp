@@ -14,6 +14,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "../support/type_names.hpp"
+
 // Counts heap allocations, to show that sampling does not allocate (the main comes linked in).
 #include "../../examples/support/paper_transition.hpp"
 #include "../support/allocation_counter.hpp"
@@ -81,8 +83,8 @@ TEST_CASE("exit event: LinearRamp crossing time is D / (eta V), exactly located"
                                           GaitParameters(7, 1, 1, 2)};
   for (const GaitParameters& g : gaits) {
     CAPTURE(g.segments());
-    CAPTURE(g.anchoring());
-    CAPTURE(g.relaxing());
+    CAPTURE(g.anchoring_segments());
+    CAPTURE(g.relaxing_segments());
     const GaitKinematics<double, LinearRamp> crawl(g, 0.02773, 1.0, 0.6);
     for (double D : {0.0123, 0.1234, 0.5, 1.13}) {
       CAPTURE(D);
@@ -296,13 +298,7 @@ TEST_CASE("transition: forces from a callable f(t), adaptive steppers") {
   CHECK(dense.samples.back().u == doctest::Approx(plain.samples.back().u).epsilon(1e-8));
 }
 
-TYPE_TO_STRING(Surge<double>);
-TYPE_TO_STRING(SurgeYaw<double>);
-TYPE_TO_STRING(Planar<double>);
-TYPE_TO_STRING(Vertical<double>);
-TYPE_TO_STRING(SixDof<double>);
 using QuaternionSixDof = SixDof<double, QuaternionAttitude>;
-TYPE_TO_STRING(QuaternionSixDof);
 
 TEST_CASE_TEMPLATE("transition: any swimming model with surge", M, Surge<double>, SurgeYaw<double>,
                    Planar<double>, Vertical<double>, SixDof<double>, QuaternionSixDof) {
