@@ -118,7 +118,7 @@ inline CircleResult circle(const SurgeYaw<>& model, double rtol, double atol) {
                           0.0);
   auto sys = make_system(model, f);
   auto stepper = steppers::make_controlled<steppers::dopri5<SurgeYaw<>>>(atol, rtol);
-  auto res = simulate(sys, stepper, SurgeYaw<>::make_state(), 0.0, 60.0, 60.0, NullObserver{});
+  auto res = simulate(stepper, sys, SurgeYaw<>::make_state(), 0.0, 60.0, 60.0, NullObserver{});
   return {res.state, res.steps, res.rejected};
 }
 }  // namespace lumbricus_bench

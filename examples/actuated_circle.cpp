@@ -46,7 +46,7 @@ Row run(const std::string& name, const Model& model, const Vector4<double>& comm
     }
   };
   const auto res =
-      simulate(system, steppers::rk4<Model>{}, Model::make_state(), 0.0, T, dt, std::ref(observe));
+      simulate(steppers::rk4<Model>{}, system, Model::make_state(), 0.0, T, dt, std::ref(observe));
   if (csv) csv->close();  // a failed write of the last rows is an error, not silence
   Row r;
   r.name = name;

@@ -47,7 +47,7 @@ int main() {
     std::printf("%9.1f %8.2f %8.2f %10.1f %20.3f %10.2f\n", t, x(0), x(1), x(2) * 180 / 3.14159265,
                 nu(0), nu(5) * 180 / 3.14159265);
     if (k < 6)
-      x = simulate(system, steppers::rk4<Model>{}, x, t, t + 10.0, 0.01, NullObserver{}).state;
+      x = simulate(steppers::rk4<Model>{}, system, x, t, t + 10.0, 0.01, NullObserver{}).state;
   }
   return 0;
 }

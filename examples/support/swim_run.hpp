@@ -137,24 +137,24 @@ Summary run_model(const Model& model, const Command& command, const Options& o) 
   SimulationResult<State, double> res;
   try {
     if (rk4) {
-      res = simulate(system, steppers::rk4<Model>{}, x0, 0.0, o.duration, o.dt, std::ref(obs), sim);
+      res = simulate(steppers::rk4<Model>{}, system, x0, 0.0, o.duration, o.dt, std::ref(obs), sim);
     } else if (o.stepper == "dopri5") {
       auto s = steppers::make_dense<steppers::dopri5<Model>>(o.atol, o.rtol);
-      res = simulate(system, s, x0, 0.0, o.duration, o.dt, std::ref(obs), sim);
+      res = simulate(s, system, x0, 0.0, o.duration, o.dt, std::ref(obs), sim);
     } else {
       bool done = false;
       if constexpr (AllSteppers) {
         done = true;
         if (o.stepper == "cash-karp") {
           auto s = steppers::make_controlled<steppers::cash_karp54<Model>>(o.atol, o.rtol);
-          res = simulate(system, s, x0, 0.0, o.duration, o.dt, std::ref(obs), sim);
+          res = simulate(s, system, x0, 0.0, o.duration, o.dt, std::ref(obs), sim);
         } else if (o.stepper == "fehlberg78") {
           auto s = steppers::make_controlled<steppers::fehlberg78<Model>>(o.atol, o.rtol);
-          res = simulate(system, s, x0, 0.0, o.duration, o.dt, std::ref(obs), sim);
+          res = simulate(s, system, x0, 0.0, o.duration, o.dt, std::ref(obs), sim);
         } else if (o.stepper == "bulirsch-stoer") {
           steppers::check_tolerances(o.atol, o.rtol);
           steppers::bulirsch_stoer<Model> s(o.atol, o.rtol);
-          res = simulate(system, s, x0, 0.0, o.duration, o.dt, std::ref(obs), sim);
+          res = simulate(s, system, x0, 0.0, o.duration, o.dt, std::ref(obs), sim);
         } else {
           done = false;
         }

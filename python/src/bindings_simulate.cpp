@@ -79,7 +79,7 @@ SimOut run(const Model& model, const Input& input, const SimArgs& a,
   };
   auto system = make_system(model, input);
   auto go = [&](auto& stepper) {
-    const auto r = lumbricus::simulate(system, stepper, x0, a.t0, a.t0 + a.duration, a.dt, observer,
+    const auto r = lumbricus::simulate(stepper, system, x0, a.t0, a.t0 + a.duration, a.dt, observer,
                                        a.options);
     out.steps = r.steps;
     out.rejected = r.rejected;

@@ -37,7 +37,7 @@ void run(const char* key, const M& model, const Vector4<double>& f, Stepper&& st
          const typename M::state_type& x0, double duration, double dt) {
   auto system = make_system(model, f);
   std::size_t n = 0;
-  const auto r = simulate(system, stepper, x0, 0.0, duration, dt,
+  const auto r = simulate(stepper, system, x0, 0.0, duration, dt,
                           [&n](const typename M::state_type&, double) { ++n; });
   put(key, r.state);
   put((std::string(key) + "_counts").c_str(),

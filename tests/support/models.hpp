@@ -15,7 +15,7 @@ template <class Model, class In>
 typename Model::state_type run_rk4(const Model& m, In input, typename Model::state_type x0,
                                    double T, double dt) {
   auto sys = make_system(m, input);
-  return simulate(sys, steppers::rk4<Model>{}, x0, 0.0, T, dt, NullObserver{}).state;
+  return simulate(steppers::rk4<Model>{}, sys, x0, 0.0, T, dt, NullObserver{}).state;
 }
 
 /// Kinetic energy 1/2 nu^T (M_RB + M_A) nu of the state [J].

@@ -250,7 +250,7 @@ TEST_CASE("External load through make_system, the actuated model and RealtimeLoo
   Vector6<double> tow = Vector6<double>::Zero();
   tow(0) = 0.6;
   auto sys = make_system(surge, Vector4<double>::Zero(), tow);
-  const auto x = simulate(sys, steppers::rk4<Surge<>>{}, Surge<>::make_state(), 0.0, 60.0, 0.01,
+  const auto x = simulate(steppers::rk4<Surge<>>{}, sys, Surge<>::make_state(), 0.0, 60.0, 0.01,
                           NullObserver{})
                      .state;
   CHECK(x(1) == Approx(0.374).epsilon(1e-4));
@@ -262,7 +262,7 @@ TEST_CASE("External load through make_system, the actuated model and RealtimeLoo
     return t;
   };
   auto sys2 = make_system(lag, Vector4<double>(0.5, 0.5, 0, 0), tether);
-  const auto x2 = simulate(sys2, steppers::rk4<Lagged<Surge<>>>{}, Lagged<Surge<>>::make_state(),
+  const auto x2 = simulate(steppers::rk4<Lagged<Surge<>>>{}, sys2, Lagged<Surge<>>::make_state(),
                            0.0, 200.0, 0.01, NullObserver{})
                       .state;
   CHECK(x2(0) == Approx(0.5).epsilon(1e-6));  // 1 N of thrust against 2 N/m

@@ -38,7 +38,7 @@ template <class Model>
 typename Model::state_type settle(const Model& m, const F4& f, double t_end, double dt = 0.01) {
   auto sys = make_system(m, f);
   auto res =
-      simulate(sys, steppers::rk4<Model>{}, Model::make_state(), 0.0, t_end, dt, NullObserver{});
+      simulate(steppers::rk4<Model>{}, sys, Model::make_state(), 0.0, t_end, dt, NullObserver{});
   return res.state;
 }
 

@@ -95,7 +95,7 @@ TEST_CASE("a PI loop with a state gives the same trajectory under rk4 and dopri5
   // integrator runs four times too fast, and the trajectory is a different one.
   SurgePI c;
   auto sys = make_system(m, [&](double t, const Surge<>::state_type& x) { return c(t, x); });
-  const auto rc = simulate(sys, steppers::rk4<Surge<>>{}, Surge<>::make_state(), 0.0, 20.0, 0.1,
+  const auto rc = simulate(steppers::rk4<Surge<>>{}, sys, Surge<>::make_state(), 0.0, 20.0, 0.1,
                            NullObserver{});
   CHECK(c.times.size() == 800);
   CHECK(std::abs(rc.state(0) - ra.state(0)) > 1e-3);

@@ -167,7 +167,7 @@ TEST_CASE(
     probe(o, "model with a current, simulated", [&] {
       const SurgeYaw<> m(preset, Current<double>{vec3(h)});
       auto sys = make_system(m, Vector4<double>(1, 1, 0, 0));
-      const auto r = simulate(sys, steppers::rk4<SurgeYaw<>>{}, SurgeYaw<>::make_state(), 0.0, 1.0,
+      const auto r = simulate(steppers::rk4<SurgeYaw<>>{}, sys, SurgeYaw<>::make_state(), 0.0, 1.0,
                               0.01, NullObserver{});
       CHECK(finite(r.state));  // or a simulation_error naming the time
     });
@@ -196,7 +196,7 @@ TEST_CASE(
       SimulationOptions opt;
       opt.max_steps = 20000;
       const double t0 = h() * 1e-3, t1 = t0 + h(), dt = h();
-      const auto r = simulate(sys, steppers::rk4<Surge<>>{}, Surge<>::make_state(), t0, t1, dt,
+      const auto r = simulate(steppers::rk4<Surge<>>{}, sys, Surge<>::make_state(), t0, t1, dt,
                               NullObserver{}, opt);
       CHECK(finite(r.state));
       CHECK(r.steps <= opt.max_steps);
@@ -209,7 +209,7 @@ TEST_CASE(
       opt.max_steps = 5000;
       auto s = steppers::make_dense<steppers::dopri5<SurgeYaw<>>>(h(), h());
       const auto r =
-          simulate(sys, s, SurgeYaw<>::make_state(), 0.0, std::abs(h()), h(), NullObserver{}, opt);
+          simulate(s, sys, SurgeYaw<>::make_state(), 0.0, std::abs(h()), h(), NullObserver{}, opt);
       CHECK(finite(r.state));
       CHECK(r.steps <= opt.max_steps);
     });
@@ -222,7 +222,7 @@ TEST_CASE(
       opt.min_relative_step = std::abs(h()) * 1e-12;
       auto s = steppers::make_controlled<steppers::cash_karp54<SurgeYaw<>>>(1e-9, 1e-6);
       const auto r =
-          simulate(sys, s, SurgeYaw<>::make_state(), 0.0, 10.0, 1.0, NullObserver{}, opt);
+          simulate(s, sys, SurgeYaw<>::make_state(), 0.0, 10.0, 1.0, NullObserver{}, opt);
       CHECK(finite(r.state));
     });
   }
@@ -237,7 +237,7 @@ TEST_CASE("fuzz: simulate refuses what it cannot do, naming the parameter") {
   const auto x0 = Surge<>::make_state();
   auto param = [&](double t0, double t1, double dt) -> std::string {
     try {
-      (void)simulate(sys, steppers::rk4<Surge<>>{}, x0, t0, t1, dt, NullObserver{});
+      (void)simulate(steppers::rk4<Surge<>>{}, sys, x0, t0, t1, dt, NullObserver{});
     } catch (const invalid_parameter& e) {
       return e.parameter();
     }
@@ -257,11 +257,11 @@ TEST_CASE("fuzz: simulate refuses what it cannot do, naming the parameter") {
   auto sys2 = make_system(sy, Vector4<double>(10, -5, 0, 0));
   auto raw =
       boost::numeric::odeint::make_dense_output(1e-300, 1e-300, steppers::dopri5<SurgeYaw<>>{});
-  CHECK_THROWS_AS(simulate(sys2, raw, SurgeYaw<>::make_state(), 0.0, 10.0, 1.0, NullObserver{}),
+  CHECK_THROWS_AS(simulate(raw, sys2, SurgeYaw<>::make_state(), 0.0, 10.0, 1.0, NullObserver{}),
                   simulation_error);
   auto raw_c =
       boost::numeric::odeint::make_controlled(1e-300, 1e-300, steppers::cash_karp54<SurgeYaw<>>{});
-  CHECK_THROWS_AS(simulate(sys2, raw_c, SurgeYaw<>::make_state(), 0.0, 10.0, 1.0, NullObserver{}),
+  CHECK_THROWS_AS(simulate(raw_c, sys2, SurgeYaw<>::make_state(), 0.0, 10.0, 1.0, NullObserver{}),
                   simulation_error);
 }
 
@@ -441,7 +441,7 @@ TEST_CASE(
   steppers::bulirsch_stoer<SurgeYaw<>> bs(1e-9, 1e-6);
   auto count = [&](auto& stepper) {
     const std::size_t before = lumbricus::test::allocations();
-    const auto r = simulate(sys, stepper, x0, 0.0, 60.0, 0.01, NullObserver{});
+    const auto r = simulate(stepper, sys, x0, 0.0, 60.0, 0.01, NullObserver{});
     CHECK(finite(r.state));
     return lumbricus::test::allocations() - before;
   };

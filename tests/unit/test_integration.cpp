@@ -52,7 +52,7 @@ TEST_CASE("rk4's global error falls 16x when the step halves") {
   double err[4];
   const double dts[4] = {0.1, 0.05, 0.025, 0.0125};
   for (int i = 0; i < 4; ++i) {
-    const auto r = simulate(sys, steppers::rk4<Surge<>>{}, Surge<>::make_state(), 0.0, 4.0, dts[i],
+    const auto r = simulate(steppers::rk4<Surge<>>{}, sys, Surge<>::make_state(), 0.0, 4.0, dts[i],
                             NullObserver{});
     err[i] = std::abs(r.state(1) - surge_exact(5.0, 4.0));
   }
@@ -63,7 +63,7 @@ TEST_CASE("rk4's global error falls 16x when the step halves") {
   // Euler is first order: 2x.
   double e1[2];
   for (int i = 0; i < 2; ++i) {
-    const auto r = simulate(sys, steppers::euler<Surge<>>{}, Surge<>::make_state(), 0.0, 4.0,
+    const auto r = simulate(steppers::euler<Surge<>>{}, sys, Surge<>::make_state(), 0.0, 4.0,
                             dts[2 + i] / 10, NullObserver{});
     e1[i] = std::abs(r.state(1) - surge_exact(5.0, 4.0));
   }
@@ -85,7 +85,7 @@ TEST_CASE("every stepper category plugs in and agrees within its tolerance") {
   nu << 0.2, 0, 0, 0.1, 0, 0;
   const M::state_type x0 = M::make_state(eta, nu);
   const double T = 15.0;
-  const auto ref = simulate(sys, steppers::rk4<M>{}, x0, 0.0, T, 1e-3, NullObserver{}).state;
+  const auto ref = simulate(steppers::rk4<M>{}, sys, x0, 0.0, T, 1e-3, NullObserver{}).state;
 
   auto dense = steppers::make_dense<steppers::dopri5<M>>(1e-10, 1e-10);
   auto ctl_dp = steppers::make_controlled<steppers::dopri5<M>>(1e-10, 1e-10);
@@ -95,20 +95,20 @@ TEST_CASE("every stepper category plugs in and agrees within its tolerance") {
   steppers::bulirsch_stoer_dense<M> bsd(1e-10, 1e-10);
   steppers::dopri5<M> plain_dp;  // an error stepper used as a plain fixed-step stepper
   const M::state_type xs[] = {
-      simulate(sys, dense, x0, 0.0, T, 0.1, NullObserver{}).state,
-      simulate(sys, ctl_dp, x0, 0.0, T, 0.1, NullObserver{}).state,
-      simulate(sys, ctl_ck, x0, 0.0, T, 0.1, NullObserver{}).state,
-      simulate(sys, ctl_f78, x0, 0.0, T, 0.1, NullObserver{}).state,
-      simulate(sys, bs, x0, 0.0, T, 0.1, NullObserver{}).state,
-      simulate(sys, bsd, x0, 0.0, T, 0.1, NullObserver{}).state,
-      simulate(sys, plain_dp, x0, 0.0, T, 1e-3, NullObserver{}).state,
+      simulate(dense, sys, x0, 0.0, T, 0.1, NullObserver{}).state,
+      simulate(ctl_dp, sys, x0, 0.0, T, 0.1, NullObserver{}).state,
+      simulate(ctl_ck, sys, x0, 0.0, T, 0.1, NullObserver{}).state,
+      simulate(ctl_f78, sys, x0, 0.0, T, 0.1, NullObserver{}).state,
+      simulate(bs, sys, x0, 0.0, T, 0.1, NullObserver{}).state,
+      simulate(bsd, sys, x0, 0.0, T, 0.1, NullObserver{}).state,
+      simulate(plain_dp, sys, x0, 0.0, T, 1e-3, NullObserver{}).state,
   };
   for (const auto& x : xs) CHECK((x - ref).cwiseAbs().maxCoeff() < 1e-6);
   CHECK(std::abs(ref(2)) > 0.05);  // a genuinely three-dimensional run
   CHECK(std::abs(M::pose(ref)(3)) > 0.01);
   // Tolerance matters: a loose run is further from the reference than a tight one.
   auto loose = steppers::make_dense<steppers::dopri5<M>>(1e-3, 1e-3);
-  const auto xl = simulate(sys, loose, x0, 0.0, T, 0.1, NullObserver{}).state;
+  const auto xl = simulate(loose, sys, x0, 0.0, T, 0.1, NullObserver{}).state;
   CHECK((xl - ref).cwiseAbs().maxCoeff() > 1e-7);
   CHECK((xl - ref).cwiseAbs().maxCoeff() < 1e-1);
 }
@@ -117,14 +117,14 @@ TEST_CASE("observers see t0, every dt, and t1; adaptive runs land on the observa
   SurgeYaw<> m(kVehicle);
   auto sys = make_system(m, [](double) { return Vector4<double>(10, -5, 0, 0); });
   Trajectory<SurgeYaw<>> a, b;
-  const auto ra = simulate(sys, steppers::rk4<SurgeYaw<>>{}, SurgeYaw<>::make_state(), 0.0, 1.05,
+  const auto ra = simulate(steppers::rk4<SurgeYaw<>>{}, sys, SurgeYaw<>::make_state(), 0.0, 1.05,
                            0.1, std::ref(a));
   CHECK(a.size() == 12);
   CHECK(a.times.back() == 1.05);
   CHECK(a.times[3] == Approx(0.3));
   CHECK(ra.observations == 12);
   auto c = steppers::make_controlled<steppers::cash_karp54<SurgeYaw<>>>(1e-9, 1e-9);
-  simulate(sys, c, SurgeYaw<>::make_state(), 0.0, 1.05, 0.1, std::ref(b));
+  simulate(c, sys, SurgeYaw<>::make_state(), 0.0, 1.05, 0.1, std::ref(b));
   REQUIRE(b.size() == 12);
   for (std::size_t i = 0; i < b.size(); ++i) {
     CHECK(b.times[i] == Approx(a.times[i]).epsilon(1e-14));
@@ -142,7 +142,7 @@ TEST_CASE("a non-finite state stops the run naming the time and the state; the C
       return Vector4<double>(0, 0, t <= 1.0 ? 1.0 : std::numeric_limits<double>::quiet_NaN(), 0);
     });
     try {
-      simulate(sys, steppers::rk4<Heave<>>{}, Heave<>::make_state(), 0.0, 5.0, 0.1, std::ref(csv));
+      simulate(steppers::rk4<Heave<>>{}, sys, Heave<>::make_state(), 0.0, 5.0, 0.1, std::ref(csv));
       FAIL("expected a simulation_error");
     } catch (const simulation_error& e) {
       const std::string what = e.what();
@@ -177,7 +177,7 @@ TEST_CASE("Euler attitude near theta = 90 deg stops with a clear error; the quat
   SixDof<> e(v);
   auto sys = make_system(e, Vector4<double>::Zero());
   try {
-    simulate(sys, steppers::rk4<SixDof<>>{}, SixDof<>::make_state(eta, nu), 0.0, 5.0, 1e-4,
+    simulate(steppers::rk4<SixDof<>>{}, sys, SixDof<>::make_state(eta, nu), 0.0, 5.0, 1e-4,
              NullObserver{});
     FAIL("expected a simulation_error");
   } catch (const simulation_error& err) {
@@ -187,7 +187,7 @@ TEST_CASE("Euler attitude near theta = 90 deg stops with a clear error; the quat
   }
   SixDof<double, QuaternionAttitude> q(v);
   auto sq = make_system(q, Vector4<double>::Zero());
-  const auto r = simulate(sq, steppers::rk4<decltype(q)>{}, decltype(q)::make_state(eta, nu), 0.0,
+  const auto r = simulate(steppers::rk4<decltype(q)>{}, sq, decltype(q)::make_state(eta, nu), 0.0,
                           5.0, 1e-3, NullObserver{});
   CHECK(r.state.segment<4>(3).norm() == Approx(1.0).epsilon(1e-12));
   // Angular momentum about the pitch axis is conserved without damping: q stays ~1 rad/s.
@@ -198,10 +198,10 @@ TEST_CASE("bad arguments to simulate() are refused by name") {
   Surge<> m(kVehicle);
   auto sys = make_system(m, Vector4<double>::Zero());
   CHECK_THROWS_WITH_AS(
-      simulate(sys, steppers::rk4<Surge<>>{}, Surge<>::make_state(), 0.0, 1.0, 0.0, NullObserver{}),
+      simulate(steppers::rk4<Surge<>>{}, sys, Surge<>::make_state(), 0.0, 1.0, 0.0, NullObserver{}),
       doctest::Contains("dt: must be positive"), invalid_parameter);
   CHECK_THROWS_WITH_AS(
-      simulate(sys, steppers::rk4<Surge<>>{}, Surge<>::make_state(), 1.0, 0.0, 0.1, NullObserver{}),
+      simulate(steppers::rk4<Surge<>>{}, sys, Surge<>::make_state(), 1.0, 0.0, 0.1, NullObserver{}),
       doctest::Contains("t1: must not be before t0"), invalid_parameter);
   CHECK_THROWS_WITH_AS(CsvObserver<Surge<>>("/nonexistent-dir/x.csv"),
                        doctest::Contains("csv: cannot open"), invalid_parameter);
@@ -212,15 +212,15 @@ TEST_CASE("an initial step for adaptive runs with a long observation interval sa
   auto sys = make_system(m, Vector4<double>(10, -5, 0, 0));
   auto a = steppers::make_controlled<steppers::dopri5<SurgeYaw<>>>(1e-10, 1e-10);
   auto b = steppers::make_controlled<steppers::dopri5<SurgeYaw<>>>(1e-10, 1e-10);
-  const auto ra = simulate(sys, a, SurgeYaw<>::make_state(), 0.0, 60.0, 60.0, NullObserver{});
+  const auto ra = simulate(a, sys, SurgeYaw<>::make_state(), 0.0, 60.0, 60.0, NullObserver{});
   SimulationOptions o;
   o.initial_step = 1e-2;
-  const auto rb = simulate(sys, b, SurgeYaw<>::make_state(), 0.0, 60.0, 60.0, NullObserver{}, o);
+  const auto rb = simulate(b, sys, SurgeYaw<>::make_state(), 0.0, 60.0, 60.0, NullObserver{}, o);
   CHECK(ra.observations == 2);
   CHECK(rb.rejected < ra.rejected);
   CHECK((ra.state - rb.state).cwiseAbs().maxCoeff() < 1e-7);
   o.initial_step = -1;
-  CHECK_THROWS_WITH_AS(simulate(sys, b, SurgeYaw<>::make_state(), 0.0, 1.0, 0.1, NullObserver{}, o),
+  CHECK_THROWS_WITH_AS(simulate(b, sys, SurgeYaw<>::make_state(), 0.0, 1.0, 0.1, NullObserver{}, o),
                        doctest::Contains("initial_step"), invalid_parameter);
 }
 
@@ -283,4 +283,137 @@ TEST_CASE("the fused rk4 and Euler steppers are odeint's runge_kutta4 and euler 
                                                                 std::ref(sys), x, 0.0, 1.0, 0.01);
   CHECK(n == 100);
   CHECK(x(3) > 0.1);
+}
+
+// ---- simulate(stepper, system, ...): odeint's order, temporaries, plain systems ----
+
+namespace {
+// Whether simulate accepts (stepper, system) in this order with a model state.
+template <class St, class Sys>
+concept simulates = requires(St&& st, Sys&& sys) {
+  simulate(std::forward<St>(st), std::forward<Sys>(sys), SurgeYaw<>::make_state(), 0.0, 1.0, 0.1);
+};
+}  // namespace
+
+TEST_CASE(
+    "the model concepts: every swimming model is a VehicleModel, an actuated one a ForcedModel") {
+  static_assert(VehicleModel<Surge<>> && VehicleModel<Heave<float>> && VehicleModel<Planar<>> &&
+                VehicleModel<Vertical<>> && VehicleModel<SixDof<>> &&
+                VehicleModel<SixDof<double, QuaternionAttitude, 3>>);
+  using Actuated = ActuatedModel<Surge<>, LaggedThrusters<double, 4>>;
+  static_assert(ForcedModel<Actuated> && CheckedModel<Actuated>);
+  static_assert(!VehicleModel<Actuated>);  // no pose/velocity access of its own: not for trim()
+  static_assert(!CheckedModel<Vehicle<double>> && !ForcedModel<Eigen::Vector2d>);
+  const Surge<> m(kVehicle);
+  static_assert(ModelSystem<decltype(make_system(m, Vector4<double>()))>);
+  CHECK(ForcedModel<Surge<>>);
+}
+
+TEST_CASE("simulate: the deprecated system-first order is the same run, bit for bit") {
+  using M = SurgeYaw<>;
+  const M m(kVehicle);
+  auto sys = make_system(m, [](double t) { return Vector4<double>(8.0 + std::sin(t), -4, 0, 0); });
+  const M::state_type x0 = M::make_state();
+  auto ctl = steppers::make_controlled<steppers::dopri5<M>>(1e-9, 1e-9);
+  auto dense = steppers::make_dense<steppers::dopri5<M>>(1e-9, 1e-9);
+  const auto a_rk4 = simulate(steppers::rk4<M>{}, sys, x0, 0.0, 20.0, 0.01, NullObserver{});
+  const auto a_ctl = simulate(ctl, sys, x0, 0.0, 20.0, 0.5, NullObserver{});
+  const auto a_dense = simulate(dense, sys, x0, 0.0, 20.0, 0.5, NullObserver{});
+  auto ctl2 = steppers::make_controlled<steppers::dopri5<M>>(1e-9, 1e-9);
+  auto dense2 = steppers::make_dense<steppers::dopri5<M>>(1e-9, 1e-9);
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+  const auto b_rk4 = simulate(sys, steppers::rk4<M>{}, x0, 0.0, 20.0, 0.01, NullObserver{});
+  const auto b_ctl = simulate(sys, ctl2, x0, 0.0, 20.0, 0.5, NullObserver{});
+  const auto b_dense = simulate(sys, dense2, x0, 0.0, 20.0, 0.5, NullObserver{});
+#pragma GCC diagnostic pop
+  CHECK(a_rk4.state == b_rk4.state);
+  CHECK(a_ctl.state == b_ctl.state);
+  CHECK(a_ctl.steps == b_ctl.steps);
+  CHECK(a_ctl.rejected == b_ctl.rejected);
+  CHECK(a_dense.state == b_dense.state);
+  CHECK(a_dense.steps == b_dense.steps);
+  CHECK(std::abs(a_rk4.state(2)) > 1.0);  // it turned: a run worth comparing
+}
+
+TEST_CASE("simulate: temporary steppers and temporary systems, never a system-first mix-up") {
+  using M = SurgeYaw<>;
+  const M m(kVehicle);
+  const Vector4<double> f(6, 2, 0, 0);
+  auto sys = make_system(m, f);
+  steppers::rk4<M> rk;
+  const auto ref = simulate(rk, sys, M::make_state(), 0.0, 10.0, 0.01).state;
+  // a temporary system and a temporary stepper, the observer and options left out
+  const auto tmp =
+      simulate(steppers::rk4<M>{}, make_system(m, f), M::make_state(), 0.0, 10.0, 0.01);
+  CHECK(tmp.state == ref);
+  CHECK(tmp.observations == 1001);
+  CHECK(tmp.state(3) > 0.1);  // it moved forward
+  // the contracts: a stepper first, then a system bound to a model (or a plain odeint system)
+  static_assert(simulates<steppers::rk4<M>, decltype(sys)&>);
+  static_assert(simulates<steppers::rk4<M>&, decltype(sys)>);
+  static_assert(!simulates<decltype(sys)&, M>);  // the model is not a system
+  static_assert(!simulates<M, steppers::rk4<M>>);
+  static_assert(ModelSystem<decltype(sys)> && OdeintStepper<steppers::rk4<M>>);
+  static_assert(OdeintStepper<std::reference_wrapper<steppers::rk4<M>>>);
+  static_assert(!OdeintStepper<M> && !ModelSystem<M>);
+}
+
+TEST_CASE("simulate: a plain odeint system (harmonic oscillator) follows its closed form") {
+  // x'' = -w^2 x, x(0) = 1, x'(0) = 0: x = cos(w t), x' = -w sin(w t).
+  const double w = 2.0, T = 3.0;
+  auto oscillator = [w](const Eigen::Vector2d& x, Eigen::Vector2d& dxdt, double) {
+    dxdt(0) = x(1);
+    dxdt(1) = -w * w * x(0);
+  };
+  using X = Eigen::Vector2d;
+  static_assert(!ModelSystem<decltype(oscillator)>);
+  std::size_t seen = 0;
+  double last_t = -1.0;
+  const auto r = simulate(steppers::fused_rk4<X, double>{}, oscillator, X(1.0, 0.0), 0.0, T, 1e-3,
+                          [&](const X&, double t) {
+                            ++seen;
+                            last_t = t;
+                          });
+  CHECK(std::abs(r.state(0) - std::cos(w * T)) < 1e-10);
+  CHECK(std::abs(r.state(1) + w * std::sin(w * T)) < 1e-10);
+  CHECK(seen == 3001);
+  CHECK(last_t == T);
+  // rk4 is fourth order on it: ten times the step, about 10^4 times the error.
+  const auto coarse =
+      simulate(steppers::fused_rk4<X, double>{}, oscillator, X(1.0, 0.0), 0.0, T, 1e-2);
+  const double e_fine = std::abs(r.state(0) - std::cos(w * T));
+  const double e_coarse = std::abs(coarse.state(0) - std::cos(w * T));
+  CHECK(e_coarse / e_fine > 3e3);
+  CHECK(e_coarse / e_fine < 3e4);
+  // an adaptive dense-output stepper, an Eigen expression as x0, a std::vector state
+  namespace odeint = boost::numeric::odeint;
+  auto dense = odeint::make_dense_output(1e-11, 1e-11, odeint::runge_kutta_dopri5<X>{});
+  const auto rd = simulate(dense, oscillator, X::UnitX(), 0.0, T, 0.1);
+  CHECK(std::abs(rd.state(0) - std::cos(w * T)) < 1e-8);
+  CHECK(rd.steps > 10);
+  using V = std::vector<double>;
+  auto osc_v = [w](const V& x, V& dxdt, double) {
+    dxdt[0] = x[1];
+    dxdt[1] = -w * w * x[0];
+  };
+  const auto rv = simulate(odeint::runge_kutta4<V>{}, osc_v, V{1.0, 0.0}, 0.0, T, 1e-3);
+  CHECK(rv.state[0] == doctest::Approx(r.state(0)).epsilon(1e-12));
+}
+
+TEST_CASE("simulate: a plain system that blows up stops naming the time and the component") {
+  // x' = 1e300 x^2 from x(0) = 1: the second Euler step overflows.
+  using X = Eigen::Matrix<double, 1, 1>;
+  auto blowup = [](const X& x, X& dxdt, double) { dxdt(0) = 1e300 * x(0) * x(0); };
+  std::size_t seen = 0;
+  std::string what;
+  try {
+    simulate(steppers::fused_euler<X, double>{}, blowup, X(1.0), 0.0, 2.0, 0.1,
+             [&](const X&, double) { ++seen; });
+  } catch (const simulation_error& e) {
+    what = e.what();
+  }
+  CHECK(what.find("non-finite state at t = 0.2") == 0);
+  CHECK(what.find("x[0] = inf") != std::string::npos);
+  CHECK(seen == 2);  // t = 0 and t = 0.1 were observed before the failure
 }

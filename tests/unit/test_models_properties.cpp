@@ -41,7 +41,7 @@ TEST_CASE_TEMPLATE("with thrust off and no current, kinetic energy never increas
   nu << 1.0, -0.6, 0.4, 0.8, -0.5, 0.7;
   Trajectory<Model> tr;
   auto sys = make_system(m, Vector4<double>::Zero());
-  simulate(sys, steppers::rk4<Model>{}, Model::make_state(eta, nu), 0.0, 20.0, 5e-3, std::ref(tr));
+  simulate(steppers::rk4<Model>{}, sys, Model::make_state(eta, nu), 0.0, 20.0, 5e-3, std::ref(tr));
   double prev = kinetic_energy(m, tr.states.front());
   CHECK(prev > 0);
   for (const auto& x : tr.states) {
@@ -169,9 +169,9 @@ TEST_CASE_TEMPLATE("models work in float and agree with double", Model, SurgeYaw
   ModelD md(kVehicle);
   auto sys = make_system(m, Vector4<float>(10.f, -5.f, 0.5f, 0.f));
   auto sysd = make_system(md, Vector4<double>(10, -5, 0.5, 0));
-  const auto res = simulate(sys, steppers::rk4<Model>{}, Model::make_state(), 0.0f, 20.0f, 0.01f,
+  const auto res = simulate(steppers::rk4<Model>{}, sys, Model::make_state(), 0.0f, 20.0f, 0.01f,
                             NullObserver{});
-  const auto resd = simulate(sysd, steppers::rk4<ModelD>{}, ModelD::make_state(), 0.0, 20.0, 0.01,
+  const auto resd = simulate(steppers::rk4<ModelD>{}, sysd, ModelD::make_state(), 0.0, 20.0, 0.01,
                              NullObserver{});
   const Vector6<float> nu = Model::velocity(res.state);
   const Vector6<double> nud = ModelD::velocity(resd.state);

@@ -251,7 +251,7 @@ TEST_CASE("transition: the swimming phase matches a direct simulate() and the cl
     M model(presets::fang2021().with_thrusters(presets::fang2021_propellers().at(1.0)));
     auto sys = make_system(model, f);
     Trajectory<M> direct;
-    simulate(sys, steppers::rk4<M>{}, mission.initial_swim_state(), mission.expanded_time(),
+    simulate(steppers::rk4<M>{}, sys, mission.initial_swim_state(), mission.expanded_time(),
              mission.end_time(), 0.01, std::ref(direct));
     REQUIRE(direct.times.size() == tr.samples.size() - tr.expanded_index);
     for (std::size_t i = 0; i < direct.times.size(); ++i) {

@@ -126,7 +126,7 @@ TEST_CASE_TEMPLATE("RealtimeLoop reproduces simulate() with rk4 at the same step
   const int n = 2000;
   // Constant forces: bit-for-bit the same as simulate().
   auto sys = make_system(m, kForces);
-  auto res = simulate(sys, steppers::rk4<Model>{}, x0, 0.0, n * h, h, NullObserver{});
+  auto res = simulate(steppers::rk4<Model>{}, sys, x0, 0.0, n * h, h, NullObserver{});
   RealtimeOptions opt;
   opt.tick = h;
   RealtimeLoop<Model> loop(m, x0, 0.0, opt);

@@ -223,7 +223,7 @@ TEST_CASE("REMUS 100: steady forward speed at the nominal propeller thrust, and 
                c = D::Izz - D::N_rdot;
   CHECK(r_dot == Approx((a * D::x_fin * F - b * F) / (a * c - b * b)).epsilon(1e-12));
   CHECK(r_dot < 0.0);
-  const auto turn = simulate(rudder, steppers::rk4<P>{}, x0, 0.0, 10.0, 1e-2, NullObserver{}).state;
+  const auto turn = simulate(steppers::rk4<P>{}, rudder, x0, 0.0, 10.0, 1e-2, NullObserver{}).state;
   CHECK(turn(5) < 0.0);
   CHECK(turn(2) < -0.1);
 }

@@ -22,6 +22,7 @@
 #include <lumbricus/analysis/stability.hpp>
 #include <lumbricus/analysis/turning.hpp>
 #include <lumbricus/core/error.hpp>
+#include <lumbricus/core/model_concept.hpp>
 #include <lumbricus/core/types.hpp>
 #include <lumbricus/vehicle/vehicle.hpp>
 
@@ -195,10 +196,11 @@ template <class Model>
 ///
 /// Deterministic: the result depends only on (model, f, options). Allocates only for a
 /// non-empty message (failures).
-/// @param model any SwimmingModel (double or float scalar); @param f propeller forces [N]
+/// @param model any SwimmingModel (a VehicleModel, double or float scalar); @param f propeller
+/// forces [N]
 /// @param options tolerances, iteration limits, Jacobian step and the reference pose
 /// @note Steady states of Eq. (4), (6), (9/10), (2-3), (7-8) and (1) of the paper.
-template <class Model>
+template <VehicleModel Model>
 [[nodiscard]] TrimResult<Model> trim(const Model& model, const typename Model::force_type& f,
                                      const TrimOptions& options = {});
 
@@ -568,7 +570,7 @@ void trim_attitude(const Model& model, const typename Model::force_type& f,
 /// where its velocity Jacobian alone is stable. Without a trim angle that stops the attitude
 /// from drifting the result stays `not_stationary`. The quaternion attitude is trimmed in its
 /// ZYX Euler angles.
-template <class Model>
+template <VehicleModel Model>
 [[nodiscard]] TrimResult<Model> trim(const Model& model, const typename Model::force_type& f,
                                      const TrimOptions& options) {
   TrimResult<Model> res = detail::trim_at_pose(model, f, options);

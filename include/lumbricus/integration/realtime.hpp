@@ -17,6 +17,7 @@
 #include <utility>
 
 #include <lumbricus/core/error.hpp>
+#include <lumbricus/integration/concepts.hpp>
 #include <lumbricus/integration/odeint.hpp>
 #include <lumbricus/integration/sampled.hpp>
 #include <lumbricus/integration/simulate.hpp>
@@ -207,13 +208,14 @@ struct RealtimeReport {
 /// pointer: the controller, observer and stepper are template parameters, the statistics are a
 /// fixed-size histogram member. The model is held by reference and must outlive the loop.
 ///
-/// @tparam Model a SwimmingModel (anything with state_type, scalar_type, force_type,
-/// derivative(x, f, dxdt) or derivative(x, f, dxdt, t), normalize(x, tol), check(x, t))
+/// @tparam Model a ForcedModel (core/model_concept.hpp): a SwimmingModel, an
+/// ActuatedModel, or anything with state_type, scalar_type, force_type, make_state(),
+/// derivative(x, f, dxdt) or derivative(x, f, dxdt, t), normalize(x, tol) and check(x, t)
 /// @tparam Stepper a fixed-step odeint stepper (rk4 by default; euler, or an error stepper
 /// such as dopri5 used with fixed steps); adaptive and dense-output steppers are rejected
 /// @tparam Load an external body-frame load tau_ext(t, x) [N, N m] added beside the thrusters
 /// (NoLoad by default), evaluated inside the step like the model
-template <class Model, class Stepper = steppers::rk4<Model>, class Load = NoLoad>
+template <ForcedModel Model, class Stepper = steppers::rk4<Model>, class Load = NoLoad>
 class RealtimeLoop {
   static_assert(
       std::is_base_of_v<boost::numeric::odeint::stepper_tag, typename Stepper::stepper_category>,

@@ -131,7 +131,7 @@ SampledResult<typename Model::state_type, typename Model::scalar_type> simulate_
     if constexpr (requires { step_ref.reset(); }) step_ref.reset();
     const Scalar hk = detail::value_of(h) < detail::value_of(tn - tk) ? h : Scalar(tn - tk);
     const auto r =
-        simulate(sys, step_ref, res.state, tk, tn, hk, NullObserver{}, options.simulation);
+        simulate(step_ref, sys, res.state, tk, tn, hk, NullObserver{}, options.simulation);
     res.state = r.state;
     res.time = tn;
     res.steps += r.steps;

@@ -11,6 +11,7 @@
 #include <type_traits>
 
 #include <lumbricus/core/error.hpp>
+#include <lumbricus/integration/concepts.hpp>
 #include <lumbricus/integration/odeint.hpp>
 #include <lumbricus/integration/system.hpp>
 
@@ -67,18 +68,6 @@ using stepper_category_t =
 template <class S, class Tag>
 constexpr bool is_category_v = std::is_base_of_v<Tag, stepper_category_t<S>>;
 
-/// "t = 1.5 s, state [x = 0.1, u = 0.2]": the time and every component, for error messages.
-template <class Model, class State>
-std::string describe_state(const State& x, double t) {
-  std::string out = "t = " + to_string_value(t) + " s, state [";
-  for (int i = 0; i < static_cast<int>(x.size()); ++i) {
-    if (i) out += ", ";
-    if constexpr (requires { Model::state_name(i); }) out += Model::state_name(i) + " = ";
-    out += to_string_value(value_of(x(i)));
-  }
-  return out + "]";
-}
-
 /// Checks simulate()'s arguments and options; returns the number of observation intervals.
 template <class Scalar>
 long long checked_intervals(const Scalar& t0, const Scalar& t1, const Scalar& dt,
@@ -115,7 +104,201 @@ long long checked_intervals(const Scalar& t0, const Scalar& t1, const Scalar& dt
 }
 }  // namespace detail
 
-/// @brief Integrates a system from t0 to t1 with any odeint stepper, observing every `dt`.
+/// @brief An observer that does nothing.
+struct NullObserver {
+  /// @brief Ignores (x, t).
+  template <class State, class Scalar>
+  void operator()(const State&, const Scalar&) const {}
+};
+
+namespace detail {
+/// Component i of a state: x(i) for an Eigen vector, x[i] for a std::vector or std::array.
+template <class State>
+decltype(auto) component(const State& x, std::size_t i) {
+  if constexpr (requires { x(static_cast<Eigen::Index>(i)); })
+    return x(static_cast<Eigen::Index>(i));
+  else
+    return x[i];
+}
+
+/// The state type of an initial value: an Eigen expression (`Vector2d::Zero()`, `a + b`) is
+/// held as its plain matrix, anything else as itself.
+template <class State>
+struct plain_state {
+  using type = State;
+};
+template <class State>
+requires std::is_base_of_v<Eigen::DenseBase<State>, State>
+struct plain_state<State> {
+  using type = typename State::PlainObject;
+};
+template <class State>
+using plain_state_t = typename plain_state<State>::type;
+
+/// "t = 1.5 s, state [x = 0.1, u = 0.2]": the time and every component (named where the model
+/// names them), for error messages.
+template <class Model, class State>
+std::string describe_state(const State& x, double t) {
+  std::string out = "t = " + to_string_value(t) + " s, state [";
+  for (std::size_t i = 0; i < static_cast<std::size_t>(x.size()); ++i) {
+    if (i) out += ", ";
+    if constexpr (requires { Model::state_name(0); })
+      out += Model::state_name(static_cast<int>(i)) + " = ";
+    out += to_string_value(value_of(component(x, i)));
+  }
+  return out + "]";
+}
+
+/// The checks of a plain odeint system (no model): every component finite, nothing to
+/// renormalise. Stands in for the model in simulate_run.
+template <class State>
+struct PlainStateChecks {
+  static void check(const State& x, double t) {
+    for (std::size_t i = 0; i < static_cast<std::size_t>(x.size()); ++i) {
+      const double v = value_of(component(x, i));
+      if (!std::isfinite(v))
+        throw simulation_error("non-finite state at t = " + to_string_value(t) + " s: x[" +
+                                   std::to_string(i) + "] = " + to_string_value(v),
+                               t);
+    }
+  }
+  static bool normalize(State&, double) { return false; }
+};
+
+/// After every accepted step, for every stepper category: renormalise the attitude first, then
+/// check the state the run goes on with (so a normalisation that fails, e.g. a zero
+/// quaternion, is caught too). Returns whether the state changed (an adaptive stepper is then
+/// re-initialised from it). Throws simulation_error from Checks::check.
+template <class Checks, class State>
+bool after_step(State& x, double t, double normalize_tolerance) {
+  const bool changed = Checks::normalize(x, normalize_tolerance);
+  Checks::check(x, t);
+  return changed;
+}
+
+/// The one integration loop behind every simulate() overload; Checks is the model (check,
+/// normalize, state_name) or PlainStateChecks.
+template <class Checks, class Stepper, class System, class State, class Scalar, class Observer>
+SimulationResult<State, Scalar> simulate_run(Stepper& stepper, System& system, State x0, Scalar t0,
+                                             Scalar t1, Scalar dt, Observer& observer,
+                                             const SimulationOptions& options) {
+  namespace odeint = boost::numeric::odeint;
+  const long long n_obs = checked_intervals(t0, t1, dt, options);
+  const double dtv = value_of(dt);
+  const Scalar first_step =
+      options.initial_step > 0.0 && options.initial_step < dtv ? Scalar(options.initial_step) : dt;
+  SimulationResult<State, Scalar> res{std::move(x0), t0};
+  State& x = res.state;
+  Scalar& t = res.time;
+  auto sys = std::ref(system);
+  auto observe = [&](const State& s, const Scalar& tt) {
+    observer(s, tt);
+    ++res.observations;
+  };
+  auto fail = [&](const simulation_error&) { flush_observer(observer); };
+  // Guards of the adaptive steppers, once per accepted step: bounded work, no vanishing step.
+  auto stop = [&](const State& s, double at, const std::string& why) {
+    throw simulation_error(why + " at " + describe_state<Checks>(s, at), at);
+  };
+  auto count_step = [&](const State& s, double at) {
+    if (++res.steps > options.max_steps)
+      stop(s, at, "max_steps = " + std::to_string(options.max_steps) + " integrator steps reached");
+  };
+  auto h_min = [&](double at) { return options.min_relative_step * std::max(std::abs(at), dtv); };
+  auto too_small = [&](double h, double at) { return !(h > 0.0) || h < h_min(at); };
+  auto step_too_small = [&](const State& s, double h, double at) {
+    stop(s, at,
+         "step size " + to_string_value(h) + " s below min_relative_step * max(|t|, dt) = " +
+             to_string_value(h_min(at)) + " s (tolerance unreachable or a singularity)");
+  };
+  auto obs_time = [&](long long k) -> Scalar {
+    return k >= n_obs ? t1 : Scalar(t0 + Scalar(static_cast<double>(k)) * dt);
+  };
+  try {
+    Checks::check(x, value_of(t));
+    observe(x, t);
+    if constexpr (is_category_v<Stepper, odeint::dense_output_stepper_tag>) {
+      stepper.initialize(x, t, first_step);
+      for (long long k = 1; k <= n_obs; ++k) {
+        const Scalar tk = obs_time(k);
+        while (value_of(stepper.current_time()) < value_of(tk)) {
+          const double before = value_of(stepper.current_time());
+          stepper.do_step(sys);
+          const double now = value_of(stepper.current_time());
+          count_step(stepper.current_state(), now);
+          if (too_small(now - before, before))
+            step_too_small(stepper.current_state(), now - before, before);
+          State cur = stepper.current_state();
+          if (after_step<Checks>(cur, now, options.normalize_tolerance))
+            stepper.initialize(cur, stepper.current_time(), stepper.current_time_step());
+        }
+        stepper.calc_state(tk, x);
+        t = tk;
+        observe(x, t);
+      }
+    } else if constexpr (is_category_v<Stepper, odeint::controlled_stepper_tag>) {
+      Scalar h = first_step;
+      for (long long k = 1; k <= n_obs; ++k) {
+        const Scalar tk = obs_time(k);
+        std::size_t fails = 0;
+        while (value_of(t) < value_of(tk)) {
+          Scalar remaining = tk - t;
+          const bool clipped = value_of(h) >= value_of(remaining);
+          Scalar htry = clipped ? remaining : h;
+          const Scalar t_before = t;
+          if (stepper.try_step(sys, x, t, htry) == odeint::success) {
+            count_step(x, value_of(t));
+            if (!clipped && too_small(value_of(t - t_before), value_of(t_before)))
+              step_too_small(x, value_of(t - t_before), value_of(t_before));
+            fails = 0;
+            if (clipped) t = tk;  // land exactly on the observation time
+            if (!clipped || value_of(htry) > value_of(h)) h = htry;
+            if (after_step<Checks>(x, value_of(t), options.normalize_tolerance)) {
+              if constexpr (requires { stepper.reset(); }) stepper.reset();
+            }
+          } else {
+            ++res.rejected;
+            h = htry;
+            if (++fails > options.max_rejections || !(value_of(h) > 0.0))
+              throw simulation_error(
+                  "step size underflow at t = " + to_string_value(value_of(t_before)) +
+                      " s: " + std::to_string(fails) + " consecutive rejected steps (" +
+                      describe_state<Checks>(x, value_of(t)) + ")",
+                  value_of(t_before));
+            if (value_of(h) < value_of(remaining) && too_small(value_of(h), value_of(t)))
+              step_too_small(x, value_of(h), value_of(t));
+          }
+        }
+        observe(x, t);
+      }
+    } else {
+      static_assert(is_category_v<Stepper, odeint::stepper_tag>,
+                    "simulate() needs an odeint stepper (plain, controlled or dense output)");
+      for (long long k = 1; k <= n_obs; ++k) {
+        const Scalar tk = obs_time(k);
+        stepper.do_step(sys, x, t, Scalar(tk - t));
+        ++res.steps;
+        t = tk;
+        after_step<Checks>(x, value_of(t), options.normalize_tolerance);
+        observe(x, t);
+      }
+    }
+  } catch (const simulation_error& e) {
+    fail(e);
+    throw;
+  } catch (const odeint::odeint_error& e) {  // odeint's own step-size control gave up
+    const simulation_error err(std::string("the stepper gave up (") + e.what() + ") at " +
+                                   describe_state<Checks>(x, value_of(t)),
+                               value_of(t));
+    fail(err);
+    throw err;
+  }
+  return res;
+}
+}  // namespace detail
+
+/// @brief Integrates a system from t0 to t1 with any odeint stepper, observing every `dt`
+/// (odeint's argument order: stepper first, as in integrate_const).
 ///
 /// - plain steppers (runge_kutta4, euler, and error steppers used plainly): fixed steps dt;
 /// - controlled steppers (make_controlled(..), bulirsch_stoer): adaptive steps, the first try
@@ -123,10 +306,12 @@ long long checked_intervals(const Scalar& t0, const Scalar& t1, const Scalar& dt
 /// - dense-output steppers (make_dense(..), bulirsch_stoer_dense_out): adaptive steps,
 ///   observations interpolated.
 /// The observer is called as obs(x, t) at t0, t0 + dt, ..., t1 (the last interval may be
-/// shorter). After every accepted step the state is renormalised (quaternion attitude) and
-/// checked: a non-finite component or an Euler singularity throws simulation_error naming the
-/// time and the state; everything observed before it is kept (an observer with flush() is
-/// flushed first). The system and stepper are used by reference, never copied.
+/// shorter). After every accepted step the state is renormalised (quaternion attitude), then
+/// checked (detail::after_step, the same for every stepper category): a non-finite component
+/// or an Euler singularity throws simulation_error naming the time and the state; everything
+/// observed before it is kept (an observer with flush() is flushed first). The stepper and the
+/// system are used in place, never copied: either may be a temporary (it lives until the end
+/// of the call), pass an lvalue to reuse a stepper's state across runs.
 /// A feedback input f(t, x) is evaluated at every stage and must be pure; for a sampled-data
 /// controller with a state use simulate_sampled() (integration/sampled.hpp).
 ///
@@ -137,161 +322,66 @@ long long checked_intervals(const Scalar& t0, const Scalar& t1, const Scalar& dt
 /// trials in a row, or when odeint's own step control gives up. Guards are checked once per
 /// run or per accepted step, never per stage.
 ///
-/// @param system an odeint system of a model (see make_system), with `model()`
-/// @param stepper any odeint stepper (held by reference; pass an lvalue to reuse its state)
+/// @param stepper any odeint stepper (OdeintStepper), e.g. `steppers::rk4<Model>{}`
+/// @param system an odeint system of a model (ModelSystem: make_system(model, input)); its
+/// model's check() and normalize() run after every step
 /// @param x0 initial state, @param t0 start [s], @param t1 end [s], @param dt step / output
 /// interval [s] (> 0)
-/// @param observer callable obs(x, t) at every observation time (NullObserver: none)
+/// @param observer callable obs(x, t) at every observation time (default NullObserver: none)
 /// @param options the work bounds (max_steps, min_relative_step, max_rejections)
+/// @throws invalid_parameter for bad t0, t1, dt or options; simulation_error (see above)
+template <class Stepper, class System, class Observer = NullObserver>
+requires OdeintStepper<Stepper> && ModelSystem<std::remove_cvref_t<System>> SimulationResult <
+    typename std::remove_cvref_t<System>::state_type,
+typename std::remove_cvref_t<System>::scalar_type >
+    simulate(Stepper&& stepper, System&& system,
+             typename std::remove_cvref_t<System>::state_type x0,
+             typename std::remove_cvref_t<System>::scalar_type t0,
+             typename std::remove_cvref_t<System>::scalar_type t1,
+             typename std::remove_cvref_t<System>::scalar_type dt, Observer&& observer = Observer{},
+             const SimulationOptions& options = {}) {
+  using Model = std::remove_cvref_t<decltype(system.model())>;
+  return detail::simulate_run<Model>(stepper, system, std::move(x0), t0, t1, dt, observer, options);
+}
+
+/// @brief simulate() for a plain odeint system: any callable `f(x, dxdt, t)` without a model
+/// (a harmonic oscillator, a model wrapped by hand). The state and time types are those of x0
+/// and t0 (an Eigen vector, std::vector or std::array of a floating-point or autodiff scalar);
+/// after every step the state is only checked to be finite (no model: nothing to
+/// renormalise). Same stepper categories, guards and options as the model overload.
+/// @throws invalid_parameter for bad t0, t1, dt or options; simulation_error on a non-finite
+/// state ("non-finite state at t = ... s: x[i] = ...") or a failed adaptive step
+template <class Stepper, class System, class State, class Time, class Observer = NullObserver>
+requires OdeintStepper<Stepper> &&(!ModelSystem<std::remove_cvref_t<System>>)&&OdeSystem<
+    std::remove_reference_t<System>, detail::plain_state_t<State>,
+    Time> SimulationResult<detail::plain_state_t<State>,
+                           Time> simulate(Stepper&& stepper, System&& system, State x0, Time t0,
+                                          std::type_identity_t<Time> t1,
+                                          std::type_identity_t<Time> dt,
+                                          Observer&& observer = Observer{},
+                                          const SimulationOptions& options = {}) {
+  static_assert(!std::is_integral_v<Time>,
+                "simulate(): t0 sets the time type of a plain system and must not be an integer "
+                "(write 0.0, not 0)");
+  using X = detail::plain_state_t<State>;
+  return detail::simulate_run<detail::PlainStateChecks<X>>(stepper, system, X(std::move(x0)), t0,
+                                                           t1, dt, observer, options);
+}
+
+/// @brief The former argument order (system first), kept for existing callers: forwards to
+/// simulate(stepper, system, ...), bit for bit the same run.
 template <class System, class Stepper, class Observer>
-SimulationResult<typename std::decay_t<System>::state_type,
-                 typename std::decay_t<System>::scalar_type>
-simulate(System& system, Stepper& stepper, typename std::decay_t<System>::state_type x0,
-         typename std::decay_t<System>::scalar_type t0,
-         typename std::decay_t<System>::scalar_type t1,
-         typename std::decay_t<System>::scalar_type dt, Observer&& observer,
+requires ModelSystem<std::remove_cvref_t<System>> && OdeintStepper<Stepper>
+[[deprecated("use simulate(stepper, system, ...)")]] SimulationResult<
+    typename std::remove_cvref_t<System>::state_type,
+    typename std::remove_cvref_t<System>::scalar_type>
+simulate(System&& system, Stepper&& stepper, typename std::remove_cvref_t<System>::state_type x0,
+         typename std::remove_cvref_t<System>::scalar_type t0,
+         typename std::remove_cvref_t<System>::scalar_type t1,
+         typename std::remove_cvref_t<System>::scalar_type dt, Observer&& observer,
          const SimulationOptions& options = {}) {
-  namespace odeint = boost::numeric::odeint;
-  using Sys = std::decay_t<System>;
-  using State = typename Sys::state_type;
-  using Scalar = typename Sys::scalar_type;
-  using Model = std::decay_t<decltype(system.model())>;
-  const long long n_obs = detail::checked_intervals(t0, t1, dt, options);
-  const double dtv = detail::value_of(dt);
-  const Scalar first_step =
-      options.initial_step > 0.0 && options.initial_step < dtv ? Scalar(options.initial_step) : dt;
-  SimulationResult<State, Scalar> res{x0, t0};
-  State& x = res.state;
-  Scalar& t = res.time;
-  auto sys = std::ref(system);
-  auto observe = [&](const State& s, const Scalar& tt) {
-    observer(s, tt);
-    ++res.observations;
-  };
-  auto fail = [&](const simulation_error&) { detail::flush_observer(observer); };
-  // Guards of the adaptive steppers, once per accepted step: bounded work, no vanishing step.
-  auto stop = [&](const State& s, double at, const std::string& why) {
-    throw simulation_error(why + " at " + detail::describe_state<Model>(s, at), at);
-  };
-  auto count_step = [&](const State& s, double at) {
-    if (++res.steps > options.max_steps)
-      stop(s, at, "max_steps = " + std::to_string(options.max_steps) + " integrator steps reached");
-  };
-  auto h_min = [&](double at) { return options.min_relative_step * std::max(std::abs(at), dtv); };
-  auto too_small = [&](double h, double at) { return !(h > 0.0) || h < h_min(at); };
-  auto step_too_small = [&](const State& s, double h, double at) {
-    stop(s, at,
-         "step size " + detail::to_string_value(h) +
-             " s below min_relative_step * max(|t|, dt) = " + detail::to_string_value(h_min(at)) +
-             " s (tolerance unreachable or a singularity)");
-  };
-  auto obs_time = [&](long long k) -> Scalar {
-    return k >= n_obs ? t1 : Scalar(t0 + Scalar(static_cast<double>(k)) * dt);
-  };
-  try {
-    Model::check(x, detail::value_of(t));
-    observe(x, t);
-    if constexpr (detail::is_category_v<Stepper, odeint::dense_output_stepper_tag>) {
-      stepper.initialize(x, t, first_step);
-      for (long long k = 1; k <= n_obs; ++k) {
-        const Scalar tk = obs_time(k);
-        while (detail::value_of(stepper.current_time()) < detail::value_of(tk)) {
-          const double before = detail::value_of(stepper.current_time());
-          stepper.do_step(sys);
-          const double now = detail::value_of(stepper.current_time());
-          count_step(stepper.current_state(), now);
-          if (too_small(now - before, before))
-            step_too_small(stepper.current_state(), now - before, before);
-          State cur = stepper.current_state();
-          Model::check(cur, detail::value_of(stepper.current_time()));
-          if (Model::normalize(cur, options.normalize_tolerance))
-            stepper.initialize(cur, stepper.current_time(), stepper.current_time_step());
-        }
-        stepper.calc_state(tk, x);
-        t = tk;
-        observe(x, t);
-      }
-    } else if constexpr (detail::is_category_v<Stepper, odeint::controlled_stepper_tag>) {
-      Scalar h = first_step;
-      for (long long k = 1; k <= n_obs; ++k) {
-        const Scalar tk = obs_time(k);
-        std::size_t fails = 0;
-        while (detail::value_of(t) < detail::value_of(tk)) {
-          Scalar remaining = tk - t;
-          const bool clipped = detail::value_of(h) >= detail::value_of(remaining);
-          Scalar htry = clipped ? remaining : h;
-          const Scalar t_before = t;
-          if (stepper.try_step(sys, x, t, htry) == odeint::success) {
-            count_step(x, detail::value_of(t));
-            if (!clipped && too_small(detail::value_of(t - t_before), detail::value_of(t_before)))
-              step_too_small(x, detail::value_of(t - t_before), detail::value_of(t_before));
-            fails = 0;
-            if (clipped) t = tk;  // land exactly on the observation time
-            if (!clipped || detail::value_of(htry) > detail::value_of(h)) h = htry;
-            Model::check(x, detail::value_of(t));
-            if (Model::normalize(x, options.normalize_tolerance)) {
-              if constexpr (requires { stepper.reset(); }) stepper.reset();
-            }
-          } else {
-            ++res.rejected;
-            h = htry;
-            if (++fails > options.max_rejections || !(detail::value_of(h) > 0.0))
-              throw simulation_error(
-                  "step size underflow at t = " +
-                      detail::to_string_value(detail::value_of(t_before)) +
-                      " s: " + std::to_string(fails) + " consecutive rejected steps (" +
-                      detail::describe_state<Model>(x, detail::value_of(t)) + ")",
-                  detail::value_of(t_before));
-            if (detail::value_of(h) < detail::value_of(remaining) &&
-                too_small(detail::value_of(h), detail::value_of(t)))
-              step_too_small(x, detail::value_of(h), detail::value_of(t));
-          }
-        }
-        observe(x, t);
-      }
-    } else {
-      static_assert(detail::is_category_v<Stepper, odeint::stepper_tag>,
-                    "simulate() needs an odeint stepper (plain, controlled or dense output)");
-      for (long long k = 1; k <= n_obs; ++k) {
-        const Scalar tk = obs_time(k);
-        stepper.do_step(sys, x, t, Scalar(tk - t));
-        ++res.steps;
-        t = tk;
-        Model::normalize(x, options.normalize_tolerance);
-        Model::check(x, detail::value_of(t));
-        observe(x, t);
-      }
-    }
-  } catch (const simulation_error& e) {
-    fail(e);
-    throw;
-  } catch (const odeint::odeint_error& e) {  // odeint's own step-size control gave up
-    const simulation_error err(std::string("the stepper gave up (") + e.what() + ") at " +
-                                   detail::describe_state<Model>(x, detail::value_of(t)),
-                               detail::value_of(t));
-    fail(err);
-    throw err;
-  }
-  return res;
+  return simulate(std::forward<Stepper>(stepper), std::forward<System>(system), std::move(x0), t0,
+                  t1, dt, std::forward<Observer>(observer), options);
 }
-
-/// @brief simulate() with a temporary stepper (e.g. `simulate(sys, steppers::rk4<M>{}, ...)`).
-template <class System, class Stepper, class Observer>
-auto simulate(
-    System& system, Stepper&& stepper, typename std::decay_t<System>::state_type x0,
-    typename std::decay_t<System>::scalar_type t0, typename std::decay_t<System>::scalar_type t1,
-    typename std::decay_t<System>::scalar_type dt, Observer&& observer,
-    const SimulationOptions& options = {}) requires(!std::is_lvalue_reference_v<Stepper>) {
-  // The temporary lives until the end of this full expression: use it in place, no copy.
-  return simulate(system, static_cast<std::remove_reference_t<Stepper>&>(stepper), std::move(x0),
-                  t0, t1, dt, std::forward<Observer>(observer), options);
-}
-
-/// @brief An observer that does nothing.
-struct NullObserver {
-  /// @brief Ignores (x, t).
-  template <class State, class Scalar>
-  void operator()(const State&, const Scalar&) const {}
-};
 
 }  // namespace lumbricus

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include <lumbricus/core/error.hpp>
+#include <lumbricus/core/model_concept.hpp>
 #include <lumbricus/core/rotation.hpp>
 #include <lumbricus/models/dofs.hpp>
 #include <lumbricus/vehicle/vehicle.hpp>
@@ -828,5 +829,9 @@ using Vertical = SwimmingModel<Scalar, Dofs<Dof::u, Dof::w, Dof::q>, EulerAttitu
 template <class Scalar = double, class Attitude = EulerAttitude, int N = 4>
 using SixDof =
     SwimmingModel<Scalar, Dofs<Dof::u, Dof::v, Dof::w, Dof::p, Dof::q, Dof::r>, Attitude, N>;
+
+// Every swimming model meets the contract that trim() and Transition require.
+static_assert(VehicleModel<SurgeYaw<double>> && VehicleModel<SixDof<double, QuaternionAttitude>>,
+              "SwimmingModel must satisfy VehicleModel (core/model_concept.hpp)");
 
 }  // namespace lumbricus

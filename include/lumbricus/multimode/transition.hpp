@@ -43,6 +43,7 @@
 /// step/output interval h. An event instant is labelled with the mode that starts there.
 
 #include <lumbricus/core/error.hpp>
+#include <lumbricus/core/model_concept.hpp>
 #include <lumbricus/core/types.hpp>
 #include <lumbricus/gait/crossing.hpp>
 #include <lumbricus/gait/kinematics.hpp>
@@ -181,7 +182,7 @@ struct TransitionTrajectory {
 /// @tparam CrawlProfile servo profile of the gait's actuations
 /// @tparam ExpansionProfile servo profile of the four-bar's expansion, s(t)
 /// @note Fig. 10 and section 3.4 of the paper; docs/theory.md section 8.
-template <class Model, class CrawlProfile = CosineRamp, class ExpansionProfile = CosineRamp>
+template <VehicleModel Model, class CrawlProfile = CosineRamp, class ExpansionProfile = CosineRamp>
 class Transition {
  public:
   /// @brief The swimming model type.
@@ -391,7 +392,7 @@ class Transition {
       out.samples.push_back(swim_sample(x, t));
     };
     const auto result =
-        simulate(system, stepper, initial_swim_state(), expanded_, end_, h, observer, options);
+        simulate(stepper, system, initial_swim_state(), expanded_, end_, h, observer, options);
     out.end_time = result.time;
     return out;
   }
