@@ -50,7 +50,7 @@ Row run(const std::string& name, const Model& model, const Vector4<double>& comm
   if (csv) csv->close();  // a failed write of the last rows is an error, not silence
   Row r;
   r.name = name;
-  r.speed = Model::velocity(res.state)(0);
+  r.speed = get<Model, Dof::u>(res.state);
   r.thrust = model.thrust(res.state, command, res.time);
   for (std::size_t i = 0; i < traj.size(); ++i)
     if (traj.velocity(i)(0) >= 0.9 * r.speed) {

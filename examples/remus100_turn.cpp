@@ -31,21 +31,22 @@ int main() {
               D::X_prop, cruise.nu(0), std::sqrt(D::X_prop / -D::X_uabsu));
 
   // 3. A rudder step in a current, with the planar model (3 inputs: propeller, rudder, stern
-  //    plane). The state holds the velocity relative to the water (x(3) = u_r), which is what
+  //    plane). The state holds the velocity relative to the water (get<Dof::u>: u_r), which is what
   //    the fin lift sees.
   using Model = Planar<double, 3>;
   const Model model(remus, Current<double>{Vector3<double>(0.2, 0.0, 0.0)});
   const double delta_r = 10.0 * 3.141592653589793 / 180.0;
   auto system = make_system(model, [&](double, const Model::state_type& x) {
-    return presets::remus100_inputs<double>(D::X_prop, x(3), delta_r, 0.0);
+    return presets::remus100_inputs<double>(D::X_prop, get<Model, Dof::u>(x), delta_r, 0.0);
   });
   Model::state_type x = Model::make_state(Vector6<double>::Zero(), cruise.nu);
   std::printf("    t [s]    x [m]    y [m]  psi [deg]  u over ground [m/s]  r [deg/s]\n");
   for (int k = 0; k <= 6; ++k) {
     const double t = 10.0 * k;
     const Vector6<double> nu = model.velocity(x, t);
-    std::printf("%9.1f %8.2f %8.2f %10.1f %20.3f %10.2f\n", t, x(0), x(1), x(2) * 180 / 3.14159265,
-                nu(0), nu(5) * 180 / 3.14159265);
+    const Vector3<double> p = position<Model>(x);
+    std::printf("%9.1f %8.2f %8.2f %10.1f %20.3f %10.2f\n", t, p(0), p(1),
+                get<Model, Pose::psi>(x) * 180 / 3.14159265, nu(0), nu(5) * 180 / 3.14159265);
     if (k < 6)
       x = simulate(steppers::rk4<Model>{}, system, x, t, t + 10.0, 0.01, NullObserver{}).state;
   }

@@ -50,7 +50,8 @@ void check_sampled_once_per_period(Stepper stepper, double step) {
     CHECK(pi.times[k] == doctest::Approx(0.1 * double(k)).epsilon(1e-12));
   CHECK(res.time == 10.0);
   CHECK(res.steps >= 100);  // at least one step per period: adaptive steps stop at the samples
-  CHECK(std::abs(res.state(1) - 0.3) < 0.01);  // the PI loop is near its set-point
+  CHECK(std::abs(get<Surge<>, Dof::u>(res.state) - 0.3) <
+        0.01);  // the PI loop is near its set-point
 }
 
 TEST_CASE("a sampled controller is called once per period under every stepper category") {

@@ -54,7 +54,7 @@ TEST_CASE("rk4's global error falls 16x when the step halves") {
   for (int i = 0; i < 4; ++i) {
     const auto r = simulate(steppers::rk4<Surge<>>{}, sys, Surge<>::make_state(), 0.0, 4.0, dts[i],
                             NullObserver{});
-    err[i] = std::abs(r.state(1) - surge_exact(5.0, 4.0));
+    err[i] = std::abs(get<Surge<>, Dof::u>(r.state) - surge_exact(5.0, 4.0));
   }
   for (int i = 0; i < 3; ++i) {
     CAPTURE(i);
@@ -65,7 +65,7 @@ TEST_CASE("rk4's global error falls 16x when the step halves") {
   for (int i = 0; i < 2; ++i) {
     const auto r = simulate(steppers::euler<Surge<>>{}, sys, Surge<>::make_state(), 0.0, 4.0,
                             dts[2 + i] / 10, NullObserver{});
-    e1[i] = std::abs(r.state(1) - surge_exact(5.0, 4.0));
+    e1[i] = std::abs(get<Surge<>, Dof::u>(r.state) - surge_exact(5.0, 4.0));
   }
   CHECK(e1[0] / e1[1] == Approx(2.0).epsilon(0.05));
 }
@@ -75,7 +75,7 @@ TEST_CASE("every stepper category plugs in and agrees within its tolerance") {
   M m(kVehicle, Current<double>{Vector3<double>(0.05, 0.02, 0)});
   auto ctrl = [](double t, const M::state_type& x) {
     // A feedback law: hold the depth at 0.5 m with the vertical propellers, turn with the rest.
-    const double z = x(2), w = M::velocity(x)(2);
+    const double z = get<M, Pose::z>(x), w = get<M, Dof::w>(x);
     const double fz = 20.0 * (0.5 - z) - 20.0 * w;
     return Vector4<double>(3.0 + std::sin(t), 1.0, fz / 2, fz / 2);
   };
@@ -282,7 +282,7 @@ TEST_CASE("the fused rk4 and Euler steppers are odeint's runge_kutta4 and euler 
   const std::size_t n = boost::numeric::odeint::integrate_const(steppers::rk4<SurgeYaw<>>{},
                                                                 std::ref(sys), x, 0.0, 1.0, 0.01);
   CHECK(n == 100);
-  CHECK(x(3) > 0.1);
+  CHECK(get<SurgeYaw<>, Dof::u>(x) > 0.1);
 }
 
 // ---- simulate(stepper, system, ...): odeint's order, temporaries, plain systems ----
@@ -333,7 +333,7 @@ TEST_CASE("simulate: the deprecated system-first order is the same run, bit for 
   CHECK(a_ctl.rejected == b_ctl.rejected);
   CHECK(a_dense.state == b_dense.state);
   CHECK(a_dense.steps == b_dense.steps);
-  CHECK(std::abs(a_rk4.state(2)) > 1.0);  // it turned: a run worth comparing
+  CHECK(std::abs(get<M, Pose::psi>(a_rk4.state)) > 1.0);  // it turned: a run worth comparing
 }
 
 TEST_CASE("simulate: temporary steppers and temporary systems, never a system-first mix-up") {
@@ -348,7 +348,7 @@ TEST_CASE("simulate: temporary steppers and temporary systems, never a system-fi
       simulate(steppers::rk4<M>{}, make_system(m, f), M::make_state(), 0.0, 10.0, 0.01);
   CHECK(tmp.state == ref);
   CHECK(tmp.observations == 1001);
-  CHECK(tmp.state(3) > 0.1);  // it moved forward
+  CHECK(get<Dof::u>(m, tmp.state) > 0.1);  // it moved forward
   // the contracts: a stepper first, then a system bound to a model (or a plain odeint system)
   static_assert(simulates<steppers::rk4<M>, decltype(sys)&>);
   static_assert(simulates<steppers::rk4<M>&, decltype(sys)>);

@@ -248,3 +248,52 @@ TEST_CASE(
   CHECK(std::abs(x(4)) > 0.01);  // a steady sideslip develops
   CHECK(std::abs(D / 1.733 - 1.0) > 0.3);
 }
+
+TEST_CASE("typed state access: get<Dof>/get<Pose> and the named pose parts on every layout") {
+  Vector6<double> eta, nu;
+  eta << 1, 2, 3, 0.1, 0.2, 0.3;
+  nu << 4, 5, 6, 0.4, 0.5, 0.6;
+  // The indices follow each model's layout (and agree with state_name).
+  static_assert(state_index<Surge<>>(Dof::u) == 1 && state_index<Surge<>>(Pose::x) == 0);
+  static_assert(state_index<Surge<>>(Dof::r) == -1 && state_index<Surge<>>(Pose::y) == -1);
+  static_assert(state_index<SurgeYaw<>>(Pose::psi) == 2 && state_index<SurgeYaw<>>(Dof::r) == 4);
+  static_assert(state_index<Vertical<>>(Pose::theta) == 2 && state_index<Vertical<>>(Dof::q) == 5);
+  using Q = SixDof<double, QuaternionAttitude>;
+  static_assert(state_index<Q>(Quat::w) == 3 && state_index<Q>(Dof::u) == 7);
+  static_assert(!holds_v<Q, Pose::psi> && holds_v<Q, Pose::z> && !holds_v<SixDof<>, Quat::w>);
+  auto check_layout = [&]<class M>(M*) {
+    const auto x = M::make_state(eta, nu);
+    for (int i = 0; i < M::state_size; ++i) {
+      const std::string name = M::state_name(i);
+      const char* all[] = {"x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r"};
+      for (int k = 0; k < 12; ++k)
+        if (name == all[k])
+          CHECK((k < 6 ? state_index<M>(static_cast<Pose>(k))
+                       : state_index<M>(static_cast<Dof>(k - 6))) == i);
+    }
+    CHECK(body_velocity<M>(x) == M::relative_velocity(x));
+    CHECK((position<M>(x) - M::pose(x).template head<3>()).norm() < 1e-15);
+    CHECK((euler_angles<M>(x) - M::pose(x).template tail<3>()).norm() < 1e-12);
+  };
+  check_layout(static_cast<Surge<>*>(nullptr));
+  check_layout(static_cast<Heave<>*>(nullptr));
+  check_layout(static_cast<SurgeYaw<>*>(nullptr));
+  check_layout(static_cast<Planar<>*>(nullptr));
+  check_layout(static_cast<Vertical<>*>(nullptr));
+  check_layout(static_cast<SixDof<>*>(nullptr));
+  check_layout(static_cast<Q*>(nullptr));
+  // By reference, writable, and through a model object.
+  const Planar<> m(presets::fang2021());
+  auto x = Planar<>::make_state(eta, nu);
+  CHECK(get<Dof::u>(m, x) == 4);
+  CHECK(get<Planar<>, Pose::psi>(x) == 0.3);
+  get<Dof::r>(m, x) = -0.25;
+  CHECK(Planar<>::relative_velocity(x)(5) == -0.25);
+  auto xq = Q::make_state(eta, nu);
+  CHECK(get<Q, Quat::w>(xq) == Q::quaternion(xq)(0));
+  CHECK(position<Q>(xq) == Vector3<double>(1, 2, 3));
+  CHECK(euler_angles<Q>(xq)(2) == Approx(0.3).epsilon(1e-12));
+  // An actuated model's states start with its swimming model's.
+  using A = ActuatedModel<Surge<>, LaggedThrusters<double, 4>>;
+  static_assert(state_index<A>(Dof::u) == 1 && A::state_size > Surge<>::state_size);
+}
