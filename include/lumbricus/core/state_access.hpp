@@ -97,47 +97,42 @@ template <auto C, class Model, class State>
   return get<Model, C>(x);
 }
 
+namespace detail {
+/// The components `names` (Dof, Pose or Quat) of a state of Model; those it does not hold 0.
+template <class Model, class State, class Name, std::size_t N>
+Eigen::Matrix<typename Model::scalar_type, static_cast<int>(N), 1> gather(
+    const State& x, const std::array<Name, N>& names) {
+  using Scalar = typename Model::scalar_type;
+  Eigen::Matrix<Scalar, static_cast<int>(N), 1> out;
+  for (std::size_t k = 0; k < N; ++k) {
+    const int i = state_index<Model>(names[k]);
+    out(static_cast<Eigen::Index>(k)) = i >= 0 ? Scalar(x(i)) : Scalar(0);
+  }
+  return out;
+}
+}  // namespace detail
+
 /// @brief The global position [x y z] [m] (NED) of a state; coordinates the model does not
 /// hold are 0.
 template <class Model, class State>
 [[nodiscard]] Vector3<typename Model::scalar_type> position(const State& x) {
-  using Scalar = typename Model::scalar_type;
-  Vector3<Scalar> p = Vector3<Scalar>::Zero();
-  constexpr Pose axes[3] = {Pose::x, Pose::y, Pose::z};
-  for (int k = 0; k < 3; ++k) {
-    const int i = state_index<Model>(axes[k]);
-    if (i >= 0) p(k) = x(i);
-  }
-  return p;
+  return detail::gather<Model>(x, std::array{Pose::x, Pose::y, Pose::z});
 }
 /// @brief The ZYX Euler angles [phi theta psi] [rad] of a state (angles an Euler model does not
 /// move are 0; a quaternion state's are computed from its quaternion).
 template <class Model, class State>
 [[nodiscard]] Vector3<typename Model::scalar_type> euler_angles(const State& x) {
   using Scalar = typename Model::scalar_type;
-  if constexpr (detail::state_layout_t<Model>::is_quaternion) {
+  if constexpr (detail::state_layout_t<Model>::is_quaternion)
     return euler_from_quaternion<Scalar>(Vector4<Scalar>(x.template segment<4>(3)));
-  } else {
-    Vector3<Scalar> a = Vector3<Scalar>::Zero();
-    constexpr Pose angles[3] = {Pose::phi, Pose::theta, Pose::psi};
-    for (int k = 0; k < 3; ++k) {
-      const int i = state_index<Model>(angles[k]);
-      if (i >= 0) a(k) = x(i);
-    }
-    return a;
-  }
+  else
+    return detail::gather<Model>(x, std::array{Pose::phi, Pose::theta, Pose::psi});
 }
 /// @brief The body velocity relative to the water nu_r = [u v w p q r]_r [m/s, rad/s] held in
 /// a state (inactive DOFs 0).
 template <class Model, class State>
 [[nodiscard]] Vector6<typename Model::scalar_type> body_velocity(const State& x) {
-  using Scalar = typename Model::scalar_type;
-  Vector6<Scalar> nu = Vector6<Scalar>::Zero();
-  for (int k = 0; k < 6; ++k) {
-    const int i = state_index<Model>(static_cast<Dof>(k));
-    if (i >= 0) nu(k) = x(i);
-  }
-  return nu;
+  return detail::gather<Model>(x, std::array{Dof::u, Dof::v, Dof::w, Dof::p, Dof::q, Dof::r});
 }
 
 }  // namespace lumbricus
