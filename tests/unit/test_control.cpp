@@ -51,7 +51,8 @@ void check_sampled_once_per_period(Stepper stepper, double step) {
     CHECK(pi.times[k] == doctest::Approx(0.1 * double(k)).epsilon(1e-12));
   CHECK(res.time == 10.0);
   CHECK(res.steps >= 100);  // at least one step per period: adaptive steps stop at the samples
-  CHECK(std::abs(res.state(1) - 0.3) < 0.01);  // the PI loop is near its set-point
+  CHECK(std::abs(get<Surge<>, Dof::u>(res.state) - 0.3) <
+        0.01);  // the PI loop is near its set-point
 }
 
 TEST_CASE("a sampled controller is called once per period under every stepper category") {
@@ -96,7 +97,7 @@ TEST_CASE("a PI loop with a state gives the same trajectory under rk4 and dopri5
   // integrator runs four times too fast, and the trajectory is a different one.
   SurgePI c;
   auto sys = make_system(m, [&](double t, const Surge<>::state_type& x) { return c(t, x); });
-  const auto rc = simulate(sys, steppers::rk4<Surge<>>{}, Surge<>::make_state(), 0.0, 20.0, 0.1,
+  const auto rc = simulate(steppers::rk4<Surge<>>{}, sys, Surge<>::make_state(), 0.0, 20.0, 0.1,
                            NullObserver{});
   CHECK(c.times.size() == 800);
   CHECK(std::abs(rc.state(0) - ra.state(0)) > 1e-3);
