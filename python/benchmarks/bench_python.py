@@ -17,6 +17,7 @@ Usage: PYTHONPATH=build/python /usr/bin/python3 python/benchmarks/bench_python.p
 
 import json
 import math
+import os
 import statistics
 import subprocess
 import sys
@@ -42,6 +43,13 @@ def main():
     if len(sys.argv) < 2:
         print(__doc__)
         return 2
+    # One CPU for this process and the C++ child it starts (the affinity is inherited): the
+    # two vCPUs of this project's VM differ by ~1.4x in speed (the same map takes 1.3 ms on one
+    # and 1.9 ms on the other), so unpinned processes compare two different machines.
+    cpu_id = None
+    if hasattr(os, "sched_setaffinity"):
+        cpu_id = max(os.sched_getaffinity(0))
+        os.sched_setaffinity(0, {cpu_id})
     thrust = [10.0, -5.0, 0.0, 0.0]
     model = lb.Model("surge-yaw", lb.presets.fang2021())
     v = model.vehicle
@@ -96,7 +104,7 @@ def main():
     print(f"  SciPy solve_ivp RK45   {sci_t * 1e6:10.1f} us  ({len(sol.t) - 1} steps)")
     print(f"  ratio                  {sci_t / lum_t:10.1f} x   (target >= 50)"
           f"   final states differ by {err:.1e} (relative)")
-    print("turning map 41 x 41 (SurgeYaw, one thread, CPU time, median):")
+    print(f"turning map 41 x 41 (SurgeYaw, one thread, CPU time, median; both on CPU {cpu_id}):")
     print(f"  from Python            {py_map_t * 1e3:10.2f} ms")
     print(f"  C++                    {cpp_map_t * 1e3:10.2f} ms")
     print(f"  Python / C++           {map_ratio:10.3f}     (target <= 1.10; median of 15 "
