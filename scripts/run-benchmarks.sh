@@ -5,6 +5,8 @@
 # peer script says so and compares with SciPy only.
 # Usage: scripts/run-benchmarks.sh [build-dir] [extra Google Benchmark flags...]
 #   LUMBRICUS_BENCH_REPETITIONS (default 5): repetitions, interleaved, medians reported.
+#   LUMBRICUS_BENCH_CPU (default: the last CPU): the CPU the benchmarks are pinned to (taskset);
+#     the two vCPUs of this project's VM differ by up to ~1.4x, so unpinned runs mix machines.
 #   LUMBRICUS_UPDATE_DOCS (default 1): splice the peers table of this run into README.md and
 #     docs/performance.md (scripts/update-performance-docs.py); 0 leaves them alone.
 # Outputs: the console tables, <build-dir>/benchmarks.json (Google Benchmark JSON),
@@ -24,7 +26,13 @@ echo "== machine"
 lscpu | head -20 | grep -E "Model name|^CPU\(s\)|Thread|MHz" || true
 echo "== lumbricus benchmarks"
 reps="${LUMBRICUS_BENCH_REPETITIONS:-5}"
-"$build/benchmarks/lumbricus_benchmarks" --benchmark_repetitions="$reps" \
+pin=()
+if command -v taskset >/dev/null 2>&1; then
+  cpu="${LUMBRICUS_BENCH_CPU:-$(($(nproc) - 1))}"
+  pin=(taskset -c "$cpu")
+  echo "pinned to CPU $cpu"
+fi
+"${pin[@]}" "$build/benchmarks/lumbricus_benchmarks" --benchmark_repetitions="$reps" \
   --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true \
   --benchmark_min_time=0.2 --benchmark_out="$build/benchmarks.json" \
   --benchmark_out_format=json "$@"
@@ -32,7 +40,7 @@ echo "== peers (circle manoeuvre)"
 # Debian's python3 (python3-scipy), not a python3 that may shadow it on PATH.
 py=/usr/bin/python3
 [ -x "$py" ] || py=python3
-"$py" "$root/benchmarks/peers/run_peers.py" "$build/benchmarks/lumbricus_circle" \
+"${pin[@]}" "$py" "$root/benchmarks/peers/run_peers.py" "$build/benchmarks/lumbricus_circle" \
   --markdown "$build/peers.md" | tee "$build/peers.txt"
 if [ "${LUMBRICUS_UPDATE_DOCS:-1}" = 1 ]; then
   "$py" "$root/scripts/update-performance-docs.py" "$build/peers.md" "$root"
