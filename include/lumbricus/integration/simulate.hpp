@@ -330,8 +330,9 @@ SimulationResult<State, Scalar> simulate_run(Stepper& stepper, System& system, S
 /// (odeint's argument order: stepper first, as in integrate_const).
 ///
 /// - plain steppers (runge_kutta4, euler, and error steppers used plainly): fixed steps dt;
-/// - controlled steppers (make_controlled(..), bulirsch_stoer): adaptive steps, the first try
-///   dt, never stepping over an observation time;
+/// - controlled steppers (make_controlled(..), bulirsch_stoer): adaptive steps, never stepping
+///   over an observation time; the first trial from the derivative's scale for the steppers of
+///   make_controlled / make_dense, dt for others (SimulationOptions::initial_step overrides);
 /// - dense-output steppers (make_dense(..), bulirsch_stoer_dense_out): adaptive steps,
 ///   observations interpolated.
 /// The observer is called as obs(x, t) at t0, t0 + dt, ..., t1 (the last interval may be
