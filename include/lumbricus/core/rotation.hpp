@@ -63,7 +63,7 @@ Matrix3<Scalar> euler_rate_matrix(const Scalar& phi, const Scalar& theta) {
 /// @brief Rotation matrix (body -> global) of the unit quaternion q = [qw qx qy qz].
 /// Class invariant expected from callers: |q| = 1 (the matrix is computed from q / |q|).
 template <class Scalar>
-Matrix3<Scalar> rotation_quaternion(const Vector4<Scalar>& q_in) {
+[[gnu::always_inline]] inline Matrix3<Scalar> rotation_quaternion(const Vector4<Scalar>& q_in) {
   using std::sqrt;
   const Scalar n = sqrt(q_in.squaredNorm());
   const Scalar w = q_in(0) / n, x = q_in(1) / n, y = q_in(2) / n, z = q_in(3) / n;
@@ -82,7 +82,8 @@ Matrix3<Scalar> rotation_quaternion(const Vector4<Scalar>& q_in) {
 
 /// @brief Quaternion rate q_dot = 1/2 q (x) [0, omega] for body angular velocity omega [rad/s].
 template <class Scalar>
-Vector4<Scalar> quaternion_rate(const Vector4<Scalar>& q, const Vector3<Scalar>& omega) {
+[[gnu::always_inline]] inline Vector4<Scalar> quaternion_rate(const Vector4<Scalar>& q,
+                                                              const Vector3<Scalar>& omega) {
   const Scalar h(0.5);
   Vector4<Scalar> d;
   d(0) = -h * (q(1) * omega(0) + q(2) * omega(1) + q(3) * omega(2));

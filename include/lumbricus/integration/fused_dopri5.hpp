@@ -24,6 +24,8 @@
 #include <boost/numeric/odeint/util/resizer.hpp>
 #include <boost/numeric/odeint/util/unwrap_reference.hpp>
 
+#include <lumbricus/integration/fused_rk.hpp>
+
 namespace lumbricus {
 namespace steppers {
 
@@ -69,7 +71,7 @@ class fused_dopri5
                     StateOut& out, DerivOut& dxdt_out, time_type dt) {
     const deriv_type k1 = dxdt_in;
     stages(system, in, k1, t, out, dt);
-    call(system, out, dxdt_out, t + dt);
+    fused_detail::call_system(system, out, dxdt_out, t + dt);
   }
 
   /// @brief do_step_impl with the error estimate xerr (the difference of the 5th and 4th
@@ -79,7 +81,7 @@ class fused_dopri5
                     StateOut& out, DerivOut& dxdt_out, time_type dt, Err& xerr) {
     const deriv_type k1 = dxdt_in;
     stages(system, in, k1, t, out, dt);
-    call(system, out, dxdt_out, t + dt);
+    fused_detail::call_system(system, out, dxdt_out, t + dt);
     const Value c1 = q(35, 384), c3 = q(500, 1113), c4 = q(125, 192), c5 = q(-2187, 6784),
                 c6 = q(11, 84);
     const Value e1 = dt * (c1 - q(5179, 57600)), e3 = dt * (c3 - q(7571, 16695)),
@@ -123,23 +125,10 @@ class fused_dopri5
              w7 * deriv_new(e);
   }
 
-  /// @brief odeint: the base's buffers only (the stages are fixed-size members).
-  template <class StateIn>
-  void adjust_size(const StateIn& x) {
-    stepper_base_type::adjust_size(x);
-  }
-
  private:
   static constexpr int n = int(State::SizeAtCompileTime);
 
   static Value q(long long num, long long den) { return Value(num) / Value(den); }
-
-  template <class System, class X, class D>
-  [[gnu::always_inline]] static inline void call(System& system, const X& x, D& dxdt,
-                                                 const time_type& t) {
-    typename boost::numeric::odeint::unwrap_reference<System>::type& sys = system;
-    sys(x, dxdt, t);
-  }
 
   // The six stages and the 5th-order solution into out (out may be in: read element-wise
   // before it is written).
@@ -157,17 +146,17 @@ class fused_dopri5
                 c5 = dt * q(-2187, 6784), c6 = dt * q(11, 84);
     state_type y;
     for (int e = 0; e < n; ++e) y(e) = in(e) + a21 * k1(e);
-    call(system, y, k2_, t + dt * q(1, 5));
+    fused_detail::call_system(system, y, k2_, t + dt * q(1, 5));
     for (int e = 0; e < n; ++e) y(e) = in(e) + a31 * k1(e) + a32 * k2_(e);
-    call(system, y, k3_, t + dt * q(3, 10));
+    fused_detail::call_system(system, y, k3_, t + dt * q(3, 10));
     for (int e = 0; e < n; ++e) y(e) = in(e) + a41 * k1(e) + a42 * k2_(e) + a43 * k3_(e);
-    call(system, y, k4_, t + dt * q(4, 5));
+    fused_detail::call_system(system, y, k4_, t + dt * q(4, 5));
     for (int e = 0; e < n; ++e)
       y(e) = in(e) + a51 * k1(e) + a52 * k2_(e) + a53 * k3_(e) + a54 * k4_(e);
-    call(system, y, k5_, t + dt * q(8, 9));
+    fused_detail::call_system(system, y, k5_, t + dt * q(8, 9));
     for (int e = 0; e < n; ++e)
       y(e) = in(e) + a61 * k1(e) + a62 * k2_(e) + a63 * k3_(e) + a64 * k4_(e) + a65 * k5_(e);
-    call(system, y, k6_, t + dt);
+    fused_detail::call_system(system, y, k6_, t + dt);
     for (int e = 0; e < n; ++e)
       out(e) = in(e) + c1 * k1(e) + c3 * k3_(e) + c4 * k4_(e) + c5 * k5_(e) + c6 * k6_(e);
   }

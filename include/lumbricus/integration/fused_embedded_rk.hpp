@@ -11,6 +11,7 @@
 /// bit (for finite states): the coefficients are the same rationals rounded the same way (the
 /// error weights as the same differences), and every sum runs in odeint's order. Entries that
 /// are zero in the tableau cost nothing here (odeint multiplies them).
+#include <array>
 #include <cstddef>
 #include <type_traits>
 #include <utility>
@@ -204,11 +205,6 @@ class fused_explicit_error_rk
     do_step_impl(system, in, dxdt, t, out, dt);
     error_sum(dt, xerr, std::make_integer_sequence<int, Tableau::stages>{});
   }
-  /// @brief odeint: the base's buffers only (the stages are fixed-size members).
-  template <class StateIn>
-  void adjust_size(const StateIn& x) {
-    stepper_base_type::adjust_size(x);
-  }
 
  private:
   static constexpr int n = int(State::SizeAtCompileTime);
@@ -219,12 +215,6 @@ class fused_explicit_error_rk
     return w.subtrahend.num != 0 ? coef(w.minuend) - coef(w.subtrahend) : coef(w.minuend);
   }
 
-  template <class System, class X>
-  [[gnu::always_inline]] static inline void call(System& system, const X& x, deriv_type& dxdt,
-                                                 const time_type& t) {
-    typename boost::numeric::odeint::unwrap_reference<System>::type& sys = system;
-    sys(x, dxdt, t);
-  }
   // The stage derivative K_j: k0_ (the given f(t, in)) or the stage j's.
   [[gnu::always_inline]] const deriv_type& K(int j) const { return j == 0 ? k0_ : k_[j - 1]; }
 
@@ -245,7 +235,7 @@ class fused_explicit_error_rk
     if constexpr (I > 0) {
       state_type y;
       stage_sum<I>(in, dt, y, std::make_integer_sequence<int, I>{});
-      call(system, y, k_[I - 1], t + coef(Tableau::c[I]) * dt);
+      fused_detail::call_system(system, y, k_[I - 1], t + coef(Tableau::c[I]) * dt);
     }
   }
   // out = in + sum_j (b[j] dt) K_j (out may be in: read element-wise before it is written).
@@ -276,7 +266,14 @@ class fused_explicit_error_rk
   }
 
   deriv_type k0_ = deriv_type::Zero();
-  deriv_type k_[S - 1] = {};
+  // The stage derivatives K_1 .. K_{S-1}, zeroed (each is written before it is read; zero so
+  // that a copy of a fresh stepper copies defined values).
+  static std::array<deriv_type, S - 1> zero_stages() {
+    std::array<deriv_type, S - 1> k;
+    for (deriv_type& e : k) e.setZero();
+    return k;
+  }
+  std::array<deriv_type, S - 1> k_ = zero_stages();
 };
 
 /// @brief The fused Cash-Karp 5(4) error stepper (bit for bit odeint's

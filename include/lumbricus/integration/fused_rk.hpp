@@ -21,6 +21,16 @@
 namespace lumbricus {
 namespace steppers {
 
+namespace fused_detail {
+/// @brief dxdt = f(x, t) for an odeint system (a callable or a std::reference_wrapper to one),
+/// inlined: the one system call of the fused steppers.
+template <class System, class X, class D, class T>
+[[gnu::always_inline]] inline void call_system(System& system, const X& x, D& dxdt, const T& t) {
+  typename boost::numeric::odeint::unwrap_reference<System>::type& sys = system;
+  sys(x, dxdt, t);
+}
+}  // namespace fused_detail
+
 /// @brief A tableau entry num / den, rounded as Value(num) / Value(den) in the stepper's scalar.
 struct Rational {
   long long num = 0;  ///< numerator (0: the entry is absent and costs nothing)
@@ -94,7 +104,7 @@ class fused_explicit_rk {
   template <class System>
   void do_step(System system, state_type& x, time_type t, time_type dt) {
     deriv_type k[Tableau::stages];
-    call(system, x, k[0], t);
+    fused_detail::call_system(system, x, k[0], t);
     steps(system, x, t, x, dt, k, std::make_integer_sequence<int, Tableau::stages>{});
   }
   /// @brief One step of dt [s] from (t, x) with the derivative dxdt at (t, x) given, in place.
@@ -108,7 +118,7 @@ class fused_explicit_rk {
   template <class System>
   void do_step(System system, const state_type& in, time_type t, state_type& out, time_type dt) {
     deriv_type k[Tableau::stages];
-    call(system, in, k[0], t);
+    fused_detail::call_system(system, in, k[0], t);
     steps(system, in, t, out, dt, k, std::make_integer_sequence<int, Tableau::stages>{});
   }
   /// @brief One step of dt [s] from (t, in) with its derivative dxdt given, into out.
@@ -127,13 +137,6 @@ class fused_explicit_rk {
   static constexpr int n = int(State::SizeAtCompileTime);
 
   static Value coef(Rational r) { return Value(r.num) / Value(r.den); }
-
-  template <class System>
-  [[gnu::always_inline]] static inline void call(System& system, const state_type& x,
-                                                 deriv_type& dxdt, const time_type& t) {
-    typename boost::numeric::odeint::unwrap_reference<System>::type& sys = system;
-    sys(x, dxdt, t);
-  }
 
   // y = in + sum_j (a[I][j] dt) k[j] over the non-zero entries, in j order.
   template <int I, int... J>
@@ -164,7 +167,7 @@ class fused_explicit_rk {
     if constexpr (I > 0) {
       state_type y;
       stage_sum<I>(in, k, dt, y, std::make_integer_sequence<int, I>{});
-      call(system, y, k[I], t + coef(Tableau::c[I]) * dt);
+      fused_detail::call_system(system, y, k[I], t + coef(Tableau::c[I]) * dt);
     }
   }
   template <class System, int... I>

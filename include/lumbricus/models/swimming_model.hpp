@@ -344,12 +344,16 @@ class SwimmingModel {
         return;
       }
     }
-    derivative_general_path(x, tau_a, dxdt, t);
+    // By value: the stepper's stage buffers then stay in registers on the kernel path (their
+    // address never escapes into the out-of-line general path).
+    dxdt = derivative_general_path(state_type(x), velocity_vector(tau_a), t);
   }
 
   // The general path: dense products, every damping term of the active rows, the current.
-  [[gnu::noinline]] void derivative_general_path(const state_type& x, const velocity_vector& tau_a,
-                                                 state_type& dxdt, const Scalar& t) const {
+  [[gnu::noinline]] state_type derivative_general_path(const state_type x,
+                                                       const velocity_vector tau_a,
+                                                       const Scalar t) const {
+    state_type dxdt;
     Eigen::Matrix<Scalar, velocity_size, 1> nu_a = x.template tail<velocity_size>();
     const Vector6<Scalar> nu = velocity(x);
     Matrix3<Scalar> R;
@@ -405,6 +409,7 @@ class SwimmingModel {
     Vector3<Scalar> p_dot = R * nu.template head<3>();
     if (has_current_) p_dot += v_c;
     attitude_policy::kinematics(x, p_dot, nu, T, dxdt);
+    return dxdt;
   }
 
  public:
@@ -509,12 +514,6 @@ class SwimmingModel {
         return Scalar(0);
     }
   }
-  // Damping row k of the direct form, c_lin v + c_quad v|v|, as the general path evaluates it
-  // (a zero coefficient adds an exact zero): branch-free, two products off the data path.
-  [[gnu::always_inline]] inline Scalar kernel_direct_damping(int k, const Scalar& v) const {
-    using std::abs;
-    return damp_lin_[k] * v + damp_quad_[k] * v * abs(v);
-  }
 
   template <int... I>
   [[gnu::always_inline]] inline void kernel_rows(const Scalar* n, const Scalar* a,
@@ -522,8 +521,11 @@ class SwimmingModel {
                                                  const velocity_vector& tau_a, velocity_vector& rhs,
                                                  std::integer_sequence<int, I...>) const {
     if (direct_damping_) {
-      ((rhs(I) =
-            tau_a(I) - kernel_coriolis<idx(I)>(n, a) - kernel_direct_damping(idx(I), n[idx(I)])),
+      // (tau - c_lin v) first: it does not wait for the velocity's quadratic term, so the
+      // dependency chain of a stage is v -> c_quad v|v| -> rhs (the hand-written order).
+      using std::abs;
+      ((rhs(I) = (tau_a(I) - damp_lin_[idx(I)] * n[idx(I)]) - kernel_coriolis<idx(I)>(n, a) -
+                 damp_quad_[idx(I)] * n[idx(I)] * abs(n[idx(I)])),
        ...);
     } else {
       const velocity_vector d =
