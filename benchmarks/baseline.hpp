@@ -322,4 +322,45 @@ struct Dopri5 {
   void reset() { first = true; }
 };
 
+// What integrate_dopri5 did: accepted steps and rejected trials.
+struct AdaptiveRun {
+  std::size_t steps = 0, rejected = 0;
+};
+
+// An adaptive run of x from t = 0 to t1 with the controlled dopri5 above, as
+// lumbricus::simulate() runs one observed only at t1: the first trial from the derivative's
+// scale (ode45's rule: rh = max_i |f_i| / max(|x_i|, atol / rtol) / (0.8 rtol^(1/5)), h = 1 / rh
+// when t1 rh > 1, else t1; not below 1e-11 t1), then trials of h, the last one clipped to land
+// on t1 (a clipped step's proposal is kept only if it is longer).
+template <class F>
+AdaptiveRun integrate_dopri5(const F& f, double* x, double t1, double atol, double rtol) {
+  constexpr int n = F::n;
+  double f0[n];
+  f(x, f0);
+  const double threshold = atol / rtol;
+  double rate = 0.0;
+  for (int i = 0; i < n; ++i)
+    rate = std::max(rate, std::abs(f0[i]) / std::max(std::abs(x[i]), threshold));
+  const double rh = rate / (0.8 * std::pow(rtol, 1.0 / 5.0));
+  double h = t1 * rh > 1.0 ? 1.0 / rh : t1;
+  h = std::max(h, 1e-11 * t1);
+  Dopri5<F> dp{atol, rtol};
+  double t = 0.0;
+  AdaptiveRun run;
+  while (t < t1) {
+    const double remaining = t1 - t;
+    const bool clipped = h >= remaining;
+    double htry = clipped ? remaining : h;
+    if (dp.try_step(f, x, t, htry)) {
+      ++run.steps;
+      if (clipped) t = t1;
+      if (!clipped || htry > h) h = htry;
+    } else {
+      ++run.rejected;
+      h = htry;
+    }
+  }
+  return run;
+}
+
 }  // namespace lumbricus_baseline

@@ -4,17 +4,11 @@
 namespace lumbricus_bench {
 namespace {
 
+// The loops are common.hpp's (lumbricus_icount counts the instructions of the same code).
 template <class Model>
 void BM_derivative(benchmark::State& state) {
   const Model m(vehicle());
-  auto x = busy_state<Model>();
-  typename Model::state_type dxdt;
-  const Vector4<double> f = forces();
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(x);
-    m.derivative(x, f, dxdt);
-    benchmark::DoNotOptimize(dxdt);
-  }
+  derivative_loop(state, m);
   set_step_counters(state, double(state.iterations()), 0.0);
 }
 
@@ -29,100 +23,27 @@ void BM_rk4(benchmark::State& state) {
 template <class Model, class ErrorStepper = steppers::dopri5<Model>>
 void BM_dopri5(benchmark::State& state) {
   const Model m(vehicle());
-  auto sys = make_system(m, forces());
-  const auto x0 = busy_state<Model>();
-  auto x = x0;
-  auto ctrl = steppers::make_controlled<ErrorStepper>(1e-8, 1e-8);
-  double t = 0.0, h = kStep;
-  std::int64_t accepted = 0;
-  for (auto _ : state) {
-    while (ctrl.try_step(std::ref(sys), x, t, h) != boost::numeric::odeint::success) {
-    }
-    ++accepted;
-    benchmark::DoNotOptimize(x);
-    if (t > 1.0) {  // restart every simulated second
-      x = x0;
-      t = 0.0;
-      h = kStep;
-      ctrl.reset();
-    }
-  }
-  set_step_counters(state, double(accepted), 0.0);
+  const auto r = dopri5_loop<benchmark::State, Model, ErrorStepper>(state, m);
+  set_step_counters(state, double(r.steps), 0.0);
 }
-
-// The hand-written baseline of `Model` with the benchmarks' vehicle and forces, and the busy
-// start state (held in place: b points into p and f).
-template <class Baseline, class Model>
-struct BaselineSetup {
-  const lumbricus_baseline::Params p = lumbricus_baseline::from_vehicle(vehicle());
-  const double f[4] = {forces()(0), forces()(1), forces()(2), forces()(3)};
-  const Baseline b{&p, f};
-  double x0[Baseline::n] = {};
-  BaselineSetup() {
-    const auto xs = busy_state<Model>();
-    for (int i = 0; i < Baseline::n; ++i) x0[i] = xs(i);
-  }
-  BaselineSetup(const BaselineSetup&) = delete;
-  BaselineSetup& operator=(const BaselineSetup&) = delete;
-};
 
 template <class Baseline, class Model>
 void BM_baseline_derivative(benchmark::State& state) {
-  const BaselineSetup<Baseline, Model> s;
-  const Baseline& b = s.b;
-  double x[Baseline::n], dx[Baseline::n];
-  for (int i = 0; i < Baseline::n; ++i) x[i] = s.x0[i];
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(x);
-    b(x, dx);
-    benchmark::DoNotOptimize(dx);
-  }
+  baseline_derivative_loop<Baseline, Model>(state);
   set_step_counters(state, double(state.iterations()), 0.0);
 }
 
 template <class Baseline, class Model>
 void BM_baseline_rk4(benchmark::State& state) {
-  const BaselineSetup<Baseline, Model> s;
-  const Baseline& b = s.b;
-  const double* x0 = s.x0;
-  double x[Baseline::n];
-  for (int i = 0; i < Baseline::n; ++i) x[i] = x0[i];
-  int k = 0;
-  for (auto _ : state) {
-    lumbricus_baseline::rk4_step(b, x, kStep);
-    benchmark::DoNotOptimize(x);
-    if (++k == kRestart) {
-      k = 0;
-      for (int i = 0; i < Baseline::n; ++i) x[i] = x0[i];
-    }
-  }
+  baseline_rk4_loop<Baseline, Model>(state);
   set_step_counters(state, double(state.iterations()), kStep);
 }
 
 // The hand-written controlled dopri5 of the same run as BM_dopri5 (same tolerances, restarts).
 template <class Baseline, class Model>
 void BM_baseline_dopri5(benchmark::State& state) {
-  const BaselineSetup<Baseline, Model> s;
-  const Baseline& b = s.b;
-  const double* x0 = s.x0;
-  double x[Baseline::n];
-  for (int i = 0; i < Baseline::n; ++i) x[i] = x0[i];
-  lumbricus_baseline::Dopri5<Baseline> ctrl{1e-8, 1e-8};
-  double t = 0.0, h = kStep;
-  std::int64_t accepted = 0;
-  for (auto _ : state) {
-    while (!ctrl.try_step(b, x, t, h)) {
-    }
-    ++accepted;
-    benchmark::DoNotOptimize(x);
-    if (t > 1.0) {
-      for (int i = 0; i < Baseline::n; ++i) x[i] = x0[i];
-      t = 0.0;
-      h = kStep;
-      ctrl.reset();
-    }
-  }
-  set_step_counters(state, double(accepted), 0.0);
+  const auto r = baseline_dopri5_loop<Baseline, Model>(state);
+  set_step_counters(state, double(r.steps), 0.0);
 }
 
 #define LUMBRICUS_MODEL_BENCHMARKS(M, NAME)                 \

@@ -11,59 +11,6 @@
 namespace lumbricus_bench {
 namespace {
 
-// Aborts unless the library and the baseline agree to 1e-12 (relative, max norm) after 1000 rk4
-// steps from the busy state, and to 1e-6 after 200 controlled dopri5 steps.
-template <class Model, class Baseline>
-void check_baseline(const char* name) {
-  const Model m(vehicle());
-  auto sys = make_system(m, forces());
-  const auto p = lumbricus_baseline::from_vehicle(vehicle());
-  const double f[4] = {forces()(0), forces()(1), forces()(2), forces()(3)};
-  const Baseline b{&p, f};
-  auto x = busy_state<Model>();
-  double xb[Baseline::n];
-  for (int i = 0; i < Baseline::n; ++i) xb[i] = x(i);
-  steppers::rk4<Model> rk4;
-  for (int k = 0; k < 1000; ++k) {
-    rk4.do_step(std::ref(sys), x, 0.0, kStep);
-    lumbricus_baseline::rk4_step(b, xb, kStep);
-  }
-  double scale = 0.0, diff = 0.0;
-  for (int i = 0; i < Baseline::n; ++i) {
-    scale = std::max(scale, std::abs(x(i)));
-    diff = std::max(diff, std::abs(x(i) - xb[i]));
-  }
-  // The controlled dopri5s: 200 accepted steps at rtol = atol = 1e-8 from the busy state. The
-  // derivatives differ in the last bits (the rk4 check above), so the step sizes drift apart by
-  // round-off: the same steps to 1e-6 of the time, the same states to 1e-6.
-  auto xc = busy_state<Model>();
-  double xcb[Baseline::n];
-  for (int i = 0; i < Baseline::n; ++i) xcb[i] = xc(i);
-  auto ctrl = steppers::make_controlled<steppers::dopri5<Model>>(1e-8, 1e-8);
-  lumbricus_baseline::Dopri5<Baseline> cb{1e-8, 1e-8};
-  double t = 0.0, h = kStep, tb = 0.0, hb = kStep;
-  for (int k = 0; k < 200; ++k) {
-    while (ctrl.try_step(std::ref(sys), xc, t, h) != boost::numeric::odeint::success) {
-    }
-    while (!cb.try_step(b, xcb, tb, hb)) {
-    }
-  }
-  double cscale = 0.0, cdiff = std::abs(t - tb) / t;
-  for (int i = 0; i < Baseline::n; ++i) cscale = std::max(cscale, std::abs(xc(i)));
-  for (int i = 0; i < Baseline::n; ++i) cdiff = std::max(cdiff, std::abs(xc(i) - xcb[i]) / cscale);
-  std::printf(
-      "baseline check %-12s: max |library - baseline| / max |x| = %.2e after 1000 rk4 steps "
-      "(limit 1e-12), %.2e after 200 controlled dopri5 steps (limit 1e-6)\n",
-      name, diff / scale, cdiff);
-  if (!(diff <= 1e-12 * scale) || !(cdiff <= 1e-6)) {
-    std::fprintf(stderr,
-                 "lumbricus_benchmarks: the baseline of %s disagrees with the library; "
-                 "the comparison would be meaningless\n",
-                 name);
-    std::exit(2);
-  }
-}
-
 void print_sizes() {
   std::printf("\nsizeof (bytes; every object is fixed-size, nothing on the heap):\n");
   auto row = [](const char* what, std::size_t n) { std::printf("  %-52s %6zu\n", what, n); };
@@ -170,13 +117,14 @@ int main(int argc, char** argv) {
 #ifdef LUMBRICUS_BENCHMARK_NATIVE
   std::printf("built with -march=native (LUMBRICUS_BENCHMARK_NATIVE=ON)\n");
 #endif
-  check_baseline<Surge<>, lumbricus_baseline::Surge>("Surge");
-  check_baseline<Heave<>, lumbricus_baseline::Heave>("Heave");
-  check_baseline<SurgeYaw<>, lumbricus_baseline::SurgeYaw>("SurgeYaw");
-  check_baseline<Planar<>, lumbricus_baseline::Planar>("Planar");
-  check_baseline<Vertical<>, lumbricus_baseline::Vertical>("Vertical");
-  check_baseline<SixDof<>, lumbricus_baseline::SixDofEuler>("SixDofEuler");
-  check_baseline<SixDofQ, lumbricus_baseline::SixDofQuaternion>("SixDofQuat");
+  check_baseline<Surge<>, lumbricus_baseline::Surge>("Surge", "lumbricus_benchmarks");
+  check_baseline<Heave<>, lumbricus_baseline::Heave>("Heave", "lumbricus_benchmarks");
+  check_baseline<SurgeYaw<>, lumbricus_baseline::SurgeYaw>("SurgeYaw", "lumbricus_benchmarks");
+  check_baseline<Planar<>, lumbricus_baseline::Planar>("Planar", "lumbricus_benchmarks");
+  check_baseline<Vertical<>, lumbricus_baseline::Vertical>("Vertical", "lumbricus_benchmarks");
+  check_baseline<SixDof<>, lumbricus_baseline::SixDofEuler>("SixDofEuler", "lumbricus_benchmarks");
+  check_baseline<SixDofQ, lumbricus_baseline::SixDofQuaternion>("SixDofQuat",
+                                                                "lumbricus_benchmarks");
   print_sizes();
   print_circle();
   std::printf("\n");
