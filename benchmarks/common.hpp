@@ -70,8 +70,6 @@ inline void set_step_counters(benchmark::State& state, double steps, double dt) 
   if (dt > 0.0) state.counters["RTF"] = Counter(steps * dt, Counter::kIsRate);
 }
 
-// Fixed rk4 steps of kStep of `model` under the constant `command` from x0 (restarted every
-// kRestart steps), one step per benchmark iteration.
 /// Counters of a real-time loop benchmark: mean wall time per tick over `ticks` ticks, and the
 /// compute-time statistics (p50, p99, max) of the last run's report [ns].
 inline void set_tick_counters(benchmark::State& state, std::uint64_t ticks,
@@ -110,6 +108,7 @@ typename Model::state_type rk4_loop(Range& range, const Model& model, const Comm
   return x;
 }
 
+// rk4_loop as a benchmark, with the step counters.
 template <class Model, class Command>
 void rk4_steps(benchmark::State& state, const Model& model, const Command& command,
                const typename Model::state_type& x0) {
