@@ -58,6 +58,15 @@ if(LUMBRICUS_IS_TOP_LEVEL)
   add_library(lumbricus_dev INTERFACE)
   target_link_libraries(lumbricus_dev INTERFACE lumbricus::lumbricus lumbricus_warnings
                         Threads::Threads)
+  # An optimisation flag for the tests and examples that replaces the build type's (empty: the
+  # build type's). scripts/run-tests.sh sets -O1: the tests check the same numbers at any level
+  # (no -ffast-math, no -march), and -O1 compiles the suite ~40 % faster than -O3. The
+  # benchmarks (-O3) and the Python module (-O2/-O3) keep their own flags.
+  set(LUMBRICUS_DEV_OPTIMIZATION "" CACHE STRING
+      "Optimisation flag of the tests and examples, e.g. -O1 (empty: the build type's)")
+  if(LUMBRICUS_DEV_OPTIMIZATION AND NOT LUMBRICUS_SANITIZE)
+    target_compile_options(lumbricus_dev INTERFACE ${LUMBRICUS_DEV_OPTIMIZATION})
+  endif()
   if(LUMBRICUS_SANITIZE)
     # -Og -g1: sanitizer builds of this template-heavy code are slow to compile; -Og compiles
     # ~30 % faster than -O1 (measured on test_models), runs the suite nearly as fast and keeps
