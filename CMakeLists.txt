@@ -60,8 +60,8 @@ if(LUMBRICUS_IS_TOP_LEVEL)
                         Threads::Threads)
   # An optimisation flag for the tests and examples that replaces the build type's (empty: the
   # build type's). scripts/run-tests.sh sets -O1: the tests check the same numbers at any level
-  # (no -ffast-math, no -march), and -O1 compiles test_actuators in 22 % less CPU time than -O3
-  # (both at once on one machine). The benchmarks (-O3) and the Python module (-O2/-O3) keep
+  # (no -ffast-math, no -march), and -O1 compiles in less CPU time than -O3 (both at once on
+  # one machine: test_actuators 22 %, test_control 12 %). The benchmarks (-O3) and the Python module (-O2/-O3) keep
   # their own flags. Ignored with LUMBRICUS_SANITIZE (-Og there).
   set(LUMBRICUS_DEV_OPTIMIZATION "" CACHE STRING
       "Optimisation flag of the tests and examples, e.g. -O1 (empty: the build type's)")
