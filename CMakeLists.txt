@@ -61,8 +61,8 @@ if(LUMBRICUS_IS_TOP_LEVEL)
   # An optimisation flag for the tests and examples that replaces the build type's (empty: the
   # build type's). scripts/run-tests.sh sets -O1: the tests check the same numbers at any level
   # (no -ffast-math, no -march), and -O1 compiles in less CPU time than -O3 (both at once on
-  # one machine: test_actuators 22 %, test_control 12 %). The benchmarks (-O3) and the Python module (-O2/-O3) keep
-  # their own flags. Ignored with LUMBRICUS_SANITIZE (-Og there).
+  # one machine: test_actuators 22 %, test_control 12 %). The benchmarks (-O3) and the Python
+  # module (-O2/-O3) keep their own flags. Ignored with LUMBRICUS_SANITIZE (-Og there).
   set(LUMBRICUS_DEV_OPTIMIZATION "" CACHE STRING
       "Optimisation flag of the tests and examples, e.g. -O1 (empty: the build type's)")
   if(LUMBRICUS_DEV_OPTIMIZATION AND NOT LUMBRICUS_SANITIZE)
