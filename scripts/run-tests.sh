@@ -11,8 +11,7 @@ jobs="$(nproc)"
 # LUMBRICUS_BENCHMARKS=ON to compile them here too.
 # The tests and examples compile at -O1 here (LUMBRICUS_DEV_OPTIMIZATION, CMakeLists.txt): the
 # same results as the build type's -O3 at 12-22 % less compile CPU per TU;
-# LUMBRICUS_DEV_OPTIMIZATION= (empty)
-# keeps the build type's flags.
+# LUMBRICUS_DEV_OPTIMIZATION= (empty) keeps the build type's flags.
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE="${LUMBRICUS_BUILD_TYPE:-Release}" \
   -DLUMBRICUS_BUILD_BENCHMARKS="${LUMBRICUS_BENCHMARKS:-OFF}" -DLUMBRICUS_BUILD_EXAMPLES=ON \
   -DLUMBRICUS_BUILD_TESTS=ON -DLUMBRICUS_DEV_OPTIMIZATION="${LUMBRICUS_DEV_OPTIMIZATION--O1}" "$@"
