@@ -344,8 +344,8 @@ class SwimmingModel {
         return;
       }
     }
-    // By value: the stepper's stage buffers then stay in registers on the kernel path (their
-    // address never escapes into the out-of-line general path).
+    // By value: the addresses of the stepper's stage buffers do not escape into the out-of-line
+    // general path, so the compiler may keep them in registers on the kernel path.
     dxdt = derivative_general_path(state_type(x), velocity_vector(tau_a), t);
   }
 
