@@ -24,6 +24,7 @@ Usage: icount.py path/to/lumbricus_icount [--calls N] [--valgrind PATH] [--out D
 Exit status: 0; 1 if the driver failed or (with --check) a check failed; 3 if valgrind is not
 available (nothing was counted).
 """
+import datetime
 import json
 import re
 import shutil
@@ -76,13 +77,17 @@ def run_driver(driver, calls, valgrind, out):
 
 
 def benchmark_times(path):
-    """{run name: (cpu ns per iteration, counters)} from Google Benchmark JSON; medians when
-    the run was repeated. The machine's load when the benchmarks began is under "load"."""
+    """{run name: (cpu ns per iteration, the benchmark's JSON entry with its counters)} from
+    Google Benchmark JSON; medians when the run was repeated. The machine's load when the
+    benchmarks began is under "load", the time they began (ISO 8601) under "date". The one
+    reader of lumbricus_benchmarks' JSON: scripts/update-performance-docs.py uses it too."""
     scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
     single, median = {}, {}
     data = json.loads(Path(path).read_text())
-    load = data.get("context", {}).get("load_avg") or [None]
+    context = data.get("context", {})
+    load = context.get("load_avg") or [None]
     single["load"] = (load[0], {})
+    single["date"] = (context.get("date"), {})
     for b in data.get("benchmarks", []):
         name = b.get("run_name", b["name"])
         entry = (b["cpu_time"] * scale[b.get("time_unit", "ns")], b)
@@ -93,6 +98,18 @@ def benchmark_times(path):
             single[name] = entry
     single.update(median)
     return single
+
+
+def fmt_date(iso):
+    """A benchmark run's date (Google Benchmark's ISO 8601 context date) as YYYY-MM-DD HH:MM
+    UTC; as given when it does not parse."""
+    try:
+        t = datetime.datetime.fromisoformat(iso)
+    except (TypeError, ValueError):
+        return str(iso)
+    if t.tzinfo is not None:
+        t = t.astimezone(datetime.timezone.utc)
+    return t.strftime("%Y-%m-%d %H:%M") + (" UTC" if t.tzinfo is not None else "")
 
 
 def fmt_ir(v):
@@ -152,10 +169,7 @@ def main():
     print(f"instructions per call (callgrind, n = {calls} and 2n chained calls, the empty loop's "
           f"{overhead:.1f} instructions per iteration subtracted):")
     print(f"  {'measurement':<34} {'library':>12} {'baseline':>12} {'ratio':>7}")
-    pairs = {}
-    for label in net:
-        kind, model, side = label.split("/")
-        pairs.setdefault((kind, model), {})[side] = net[label]
+    pairs = pair_up(net)
     for (kind, model), p in pairs.items():
         lib, base = p.get("library"), p.get("baseline")
         ratio = f"{lib / base:7.3f}" if lib and base else "      -"
@@ -165,6 +179,7 @@ def main():
     if arg("--json"):
         Path(arg("--json")).write_text(json.dumps(
             {"calls": calls, "overhead_per_call": overhead, "instructions_per_call": net,
+             "times_date": times.get("date", (None,))[0],
              "raw": {k: {"n": n, "ir_n": a, "ir_2n": b} for k, (n, a, b) in raw.items()}},
             indent=1) + "\n")
     if arg("--markdown"):
@@ -180,15 +195,30 @@ def main():
     return 0
 
 
-def markdown(pairs, times, calls, overhead):
+def pair_up(net):
+    """{(kind, model): {"library": Ir, "baseline": Ir}} from {"kind/model/side": Ir}."""
+    pairs = {}
+    for label, v in net.items():
+        kind, model, side = label.split("/")
+        pairs.setdefault((kind, model), {})[side] = v
+    return pairs
+
+
+def markdown(pairs, times, calls, overhead, times_date=None):
+    """The count table; times_date: the "date" of the benchmark run the counts were taken
+    with (icount.json's times_date), said in the caption when the times are of another run."""
     load = times.get("load", (None,))[0]
     load = f"load {load:.1f} as the benchmarks began" if load is not None else "no times given"
+    date = times.get("date", (None,))[0]
+    runs = "one run of `scripts/run-benchmarks.sh`"
+    if times_date is not None and date is not None and times_date != date:
+        runs = (f"the counts from the run of `scripts/run-benchmarks.sh` of "
+                f"{fmt_date(times_date)}, the times from the run of {fmt_date(date)}")
     out = [f"Instructions per call (callgrind, `lumbricus_icount`: the benchmarks' own loops, "
            f"{calls} chained calls, the loop's {overhead:.1f} instructions subtracted) beside "
            f"the CPU time of the same loop in `lumbricus_benchmarks` (median; {load}), each "
-           f"cell library / hand-written baseline = ratio; one run of "
-           f"`scripts/run-benchmarks.sh`. Target (#16): rk4 <= 1.05, dopri5 <= 1.10 (in "
-           f"time).", "",
+           f"cell library / hand-written baseline = ratio; {runs}. Target (#16): rk4 <= "
+           f"1.05, dopri5 <= 1.10 (in time).", "",
            "| per call | " + " | ".join(MODEL_TITLES) + " |",
            "|---|" + "---|" * len(MODELS)]
 

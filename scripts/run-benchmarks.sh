@@ -9,9 +9,11 @@
 #   LUMBRICUS_BENCH_REPETITIONS (default 5): repetitions, interleaved, medians reported.
 #   LUMBRICUS_BENCH_CPU (default: the last CPU): the CPU the benchmarks are pinned to (taskset);
 #     the two vCPUs of this project's VM differ by up to ~1.4x, so unpinned runs mix machines.
-#   LUMBRICUS_UPDATE_DOCS (default 1): splice the peers table and the instruction-count table
-#     of this run into README.md and docs/performance.md (scripts/update-performance-docs.py);
-#     0 leaves them alone.
+#   LUMBRICUS_UPDATE_DOCS (default 1): store this run's benchmarks.json, peers.md and icount.json
+#     in docs/performance-data/ and write the generated tables of README.md and
+#     docs/performance.md from them (scripts/update-performance-docs.py --from); a run that lacks
+#     a benchmark the tables quote (extra flags such as --benchmark_filter) leaves them alone
+#     and ends with exit 1. 0 leaves them alone.
 #   LUMBRICUS_ICOUNT_CALLS (default 1000): chained calls per counted loop (benchmarks/icount.py).
 # Outputs: the console tables, <build-dir>/benchmarks.json (Google Benchmark JSON),
 #          <build-dir>/peers.txt, <build-dir>/peers.md (the table the docs show),
@@ -54,18 +56,16 @@ py=/usr/bin/python3
 echo "== instruction counts (callgrind)"
 # Counts are exact and do not depend on the CPU or the load: not pinned. The driver's own
 # checks (library and baseline agree) and icount.py's (every loop counted, linear in n) must pass.
-icount=()
-rm -f "$build/icount.md"
+rm -f "$build/icount.md" "$build/icount.json"  # no stale counts stored as this run's
 if command -v valgrind >/dev/null 2>&1; then
   "$py" "$root/benchmarks/icount.py" "$build/benchmarks/lumbricus_icount" \
     --calls "${LUMBRICUS_ICOUNT_CALLS:-1000}" --check --out "$build/icount" \
     --times "$build/benchmarks.json" --json "$build/icount.json" --markdown "$build/icount.md" \
     | tee "$build/icount.txt"
-  icount=(--icount "$build/icount.md")
 else
   echo "lumbricus: valgrind is not installed: no instruction counts (the times above stand" \
-    "alone; the docs keep their last count table)"
+    "alone; the docs keep the stored counts and say of which run they are)"
 fi
 if [ "${LUMBRICUS_UPDATE_DOCS:-1}" = 1 ]; then
-  "$py" "$root/scripts/update-performance-docs.py" "$build/peers.md" "$root" "${icount[@]}"
+  "$py" "$root/scripts/update-performance-docs.py" --from "$build" "$root"
 fi

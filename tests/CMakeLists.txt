@@ -298,13 +298,18 @@ if(DOXYGEN_FOUND AND NOT LUMBRICUS_SANITIZE)
                        FAIL_REGULAR_EXPRESSION "warning:|error:")
 endif()
 
-# README.md and docs/performance.md show the one peers table that scripts/run-benchmarks.sh
-# generates (scripts/update-performance-docs.py --check: both blocks present and equal).
+# README.md and docs/performance.md show the generated performance tables (peers, instruction
+# counts, the targets of #16) exactly as scripts/update-performance-docs.py writes them from the
+# stored results of the last benchmark run (docs/performance-data/); and that check fails on an
+# edited table, a lost marker, a changed or incomplete stored result (performance_docs_check.py).
 find_program(LUMBRICUS_PYTHON3 NAMES python3)
 if(LUMBRICUS_PYTHON3)
-  add_test(NAME "docs: README and performance.md show the same generated peers table"
+  add_test(NAME "docs: the generated performance tables are what docs/performance-data gives"
            COMMAND ${LUMBRICUS_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/update-performance-docs.py
                    --check ${PROJECT_SOURCE_DIR})
+  add_test(NAME "docs: the performance-table check fails on an edited table or result"
+           COMMAND ${LUMBRICUS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/performance_docs_check.py
+                   ${PROJECT_SOURCE_DIR})
 endif()
 
 # The floors of the house: every header includes only its own floor or below (layering.sh).
