@@ -17,7 +17,9 @@ Usage: icount.py path/to/lumbricus_icount [--calls N] [--valgrind PATH] [--out D
   --calls N   chained calls per measurement (default 1000; the circle manoeuvre runs 1 and 2)
   --out DIR   where callgrind writes (default ./icount): DIR/callgrind.out, DIR/driver.txt
   --markdown  the instruction-count table that README.md and docs/performance.md show
-              (scripts/update-performance-docs.py --icount splices it in)
+              (scripts/update-performance-docs.py writes the same table there, from the --json
+              file and the --times file, both stored in docs/performance-data/)
+  --json      the counts per call, and times_date: the date of the --times run
   --check     also checks that the counting worked: every measurement the driver announced
               was dumped, every count is positive, 2n calls cost twice n calls (within 5 % plus
               100 instructions of fixed cost), the driver's agreement checks passed
