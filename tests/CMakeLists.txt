@@ -307,9 +307,11 @@ if(LUMBRICUS_PYTHON3)
   add_test(NAME "docs: the generated performance tables are what docs/performance-data gives"
            COMMAND ${LUMBRICUS_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/update-performance-docs.py
                    --check ${PROJECT_SOURCE_DIR})
-  add_test(NAME "docs: the performance-table check fails on an edited table or result"
-           COMMAND ${LUMBRICUS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/performance_docs_check.py
-                   ${PROJECT_SOURCE_DIR})
+  if(NOT LUMBRICUS_SANITIZE)  # Python only: the sanitizer pass adds nothing to it
+    add_test(NAME "docs: the performance-table check fails on an edited table or result"
+             COMMAND ${LUMBRICUS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/performance_docs_check.py
+                     ${PROJECT_SOURCE_DIR})
+  endif()
 endif()
 
 # The floors of the house: every header includes only its own floor or below (layering.sh).
