@@ -2,7 +2,8 @@
 """scripts/update-performance-docs.py --check passes on an unchanged copy of the docs and their
 stored results, and fails, naming the file and the block, when a generated block is edited by
 hand, has lost a marker, or is no longer what the stored results give (a result changed or
-incomplete); --write repairs an edited block.
+incomplete); the targets table's met/missed follows the stored times; --write repairs an edited
+block.
 
 Usage: performance_docs_check.py ROOT   (ROOT: the repository; the copies go to a temporary
                                          folder, nothing in ROOT is written)
@@ -69,6 +70,19 @@ def double_rk4_surge(data):
         b["cpu_time"] *= 2
 
 
+def rk4_at(factors):
+    """Sets every rk4/M time to factors.get(M, 1.0) times rk4_baseline/M's."""
+    def fn(data):
+        base = {b["run_name"].split("/")[1]: b["cpu_time"] for b in data["benchmarks"]
+                if b.get("run_name", "").startswith("rk4_baseline/")
+                and b.get("aggregate_name") == "median"}
+        for b in data["benchmarks"]:
+            name = b.get("run_name", b["name"])
+            if name.startswith("rk4/") and b.get("aggregate_name") == "median":
+                b["cpu_time"] = base[name.split("/")[1]] * factors.get(name.split("/")[1], 1.0)
+    return fn
+
+
 def drop_euler_loop(data):
     data["benchmarks"] = [b for b in data["benchmarks"]
                           if not b["name"].startswith("realtime_loop/SixDofEuler/")]
@@ -127,6 +141,23 @@ def main():
                                 f"in:\n{out}")
             else:
                 print(f"ok: {what}: exit {rc}")
+        # The target column follows the times: every rk4 step at the hand-written time is met;
+        # one 6 % slower is missed by name.
+        for factors, want in (({}, "<= 1.05x in time (#16): **met** |"),
+                              ({"Planar": 1.06}, "<= 1.05x in time (#16): **missed** for "
+                               "Planar; met for Surge, Heave, SurgeYaw, Vertical, SixDof Euler, "
+                               "SixDof quat. |")):
+            root = fresh(tmp)
+            edit_json(root, "docs/performance-data/benchmarks.json", rk4_at(factors))
+            rc_w, out_w = run("--write", root)
+            rc, out = run("--check", root)
+            text = (root / "README.md").read_text()
+            if rc_w != 0 or rc != 0 or want not in text:
+                failures.append(f"rk4 at {factors or 'the hand-written times'}: write {rc_w}, "
+                                f"check {rc}, '{want}' not in the README's targets table:\n"
+                                f"{out_w}{out}")
+            else:
+                print(f"ok: rk4 at {factors or 'the hand-written times'}: {want}")
         # --write repairs an edited block, and the repaired copy passes the check.
         root = fresh(tmp)
         edit_text(root, "README.md", bump_first_time("| rk4 step, library"))
