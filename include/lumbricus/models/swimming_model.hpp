@@ -346,7 +346,7 @@ class SwimmingModel {
     }
     // By value: the addresses of the stepper's stage buffers do not escape into the out-of-line
     // general path, so the compiler may keep them in registers on the kernel path.
-    dxdt = derivative_general_path(state_type(x), velocity_vector(tau_a), t);
+    dxdt = derivative_general_path(x, tau_a, t);
   }
 
   // The general path: dense products, every damping term of the active rows, the current.
