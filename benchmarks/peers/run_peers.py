@@ -89,6 +89,11 @@ def cpu_model():
     return platform.processor() or "unknown CPU"
 
 
+# The targets of #16: lumbricus at least this many times faster than each peer.
+TARGET_SCIPY = 250
+TARGET_OCTAVE = 3000
+
+
 def markdown_table(rows, octave_ran):
     """The peers table (Markdown), one row per tolerance: lumbricus, SciPy, Octave."""
     by_tol = {}
@@ -99,7 +104,7 @@ def markdown_table(rows, octave_ran):
            f"manoeuvre, one run of `scripts/run-benchmarks.sh` on {os.cpu_count()} x "
            f"{cpu_model()} (load {load:.1f}); in parentheses the accepted steps and the rejected "
            f"trials (Octave: output points, its rejections are not reported); targets (#16): "
-           f"lumbricus >= 250x SciPy and >= 3000x Octave.", "",
+           f"lumbricus >= {TARGET_SCIPY}x SciPy and >= {TARGET_OCTAVE}x Octave.", "",
            "| tolerance | lumbricus dopri5 | SciPy RK45 | SciPy / lumbricus | Octave ode45 "
            "| Octave / lumbricus | max error vs reference |",
            "|---|---|---|---|---|---|---|"]
@@ -117,7 +122,7 @@ def markdown_table(rows, octave_ran):
         sp = runs.get("SciPy RK45")
         oc = runs.get("Octave ode45")
         cells = [f"rtol {rtol:g}", f"{t(lum)} ({steps(lum)})"]
-        for peer, target in ((sp, 250), (oc, 3000)):
+        for peer, target in ((sp, TARGET_SCIPY), (oc, TARGET_OCTAVE)):
             if peer is None:
                 cells += ["not run" if peer is oc and not octave_ran else "n/a", ""]
             else:
@@ -175,7 +180,7 @@ def main():
                          "ratio_vs_lumbricus": ratio, "error_vs_reference": e_ref,
                          "state": state})
         for name, t, _, _, _ in results[1:]:
-            target = 100 if name.startswith("SciPy") else 1000
+            target = TARGET_SCIPY if name.startswith("SciPy") else TARGET_OCTAVE
             met = t / lum_t >= target
             print(f"  target: lumbricus >= {target}x faster than {name}: "
                   f"{t / lum_t:.0f}x ({'met' if met else 'MISSED'})")

@@ -225,8 +225,7 @@ TEST_CASE("the first adaptive trial step comes from the derivative's scale: no w
     o.initial_step = 60.0;
     const auto rb = simulate(b, sys, SurgeYaw<>::make_state(), 0.0, 60.0, 60.0, NullObserver{}, o);
     CHECK(ra.observations == 2);
-    // (today: 34 + 7 against 33 + 12 at 1e-3, 752 + 24 against 751 + 29 at 1e-10: the later
-    // rejections are odeint's step control growing the step.)
+    // (Some trials are still rejected later: odeint's step control growing the step.)
     CHECK(ra.rejected < rb.rejected);
     CHECK(ra.steps + ra.rejected < rb.steps + rb.rejected);
     // The first trial itself is accepted.
