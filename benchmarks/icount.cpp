@@ -8,9 +8,10 @@
 // measured the same way gives the loop's own overhead, which icount.py subtracts.
 //
 // stdout: one line "measure <label> <n>" per measurement (what icount.py must find in the
-// dumps), then the agreement checks: library and baseline produced the same derivatives,
-// states and step counts in the counted loops (and check_baseline, the benchmarks' start-up
-// check). Without valgrind the client requests are no-ops and only the checks run.
+// dumps), then the agreement checks: library and baseline produced the same derivatives and
+// states in the counted loops (relative tolerances), the circle also the same step and
+// rejection counts (and check_baseline, the benchmarks' start-up check). Without valgrind the
+// client requests are no-ops and only the checks run.
 // Usage: lumbricus_icount [n]   (n >= 1, default 1000; the circle manoeuvre runs 1 and 2 times)
 // Exit status: 0, 1 for a bad argument, 2 if library and baseline disagree.
 #if __has_include(<valgrind/callgrind.h>)

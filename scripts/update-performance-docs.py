@@ -50,7 +50,7 @@ BLOCKS = {
 STEP_TARGETS = (("rk4", "rk4 step", 1.05),
                 ("dopri5_controlled", "controlled dopri5 step (rtol 1e-8)", 1.10))
 TICK_P99_TARGET_NS = 200.0
-TICK_P99_LIMIT_NS = 1000.0  # the real-time limit: a 1 kHz loop's tick under 1 us
+TICK_P99_LIMIT_NS = 1000.0  # the suite's real-time limit: a tick's compute time under 1 us at p99
 
 
 class Incomplete(Exception):
