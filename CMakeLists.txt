@@ -81,14 +81,22 @@ if(LUMBRICUS_IS_TOP_LEVEL)
   # One precompiled umbrella header (Eigen + Boost.Odeint + lumbricus) for the tests and the
   # examples alike: parsing it is ~7 s, most of a small translation unit's compile time.
   # Targets use it with lumbricus_use_pch(target).
+  # The header also declares the analysis headers' dynamic-size Eigen decompositions `extern
+  # template` (cmake/eigen_instances.hpp): they compile once, in lumbricus_dev_eigen, which every
+  # target using the PCH links.
   if(LUMBRICUS_PCH AND (LUMBRICUS_BUILD_TESTS OR LUMBRICUS_BUILD_EXAMPLES))
+    add_library(lumbricus_dev_eigen STATIC cmake/eigen_instances.cpp)
+    target_link_libraries(lumbricus_dev_eigen PRIVATE lumbricus_dev)
     add_library(lumbricus_dev_pch OBJECT cmake/pch.cpp)
     target_link_libraries(lumbricus_dev_pch PRIVATE lumbricus_dev)
-    target_precompile_headers(lumbricus_dev_pch PRIVATE <lumbricus/lumbricus.hpp>)
+    target_precompile_headers(lumbricus_dev_pch PRIVATE
+                              ${CMAKE_CURRENT_SOURCE_DIR}/cmake/eigen_instances.hpp
+                              <lumbricus/lumbricus.hpp>)
   endif()
   function(lumbricus_use_pch target)
     if(TARGET lumbricus_dev_pch)
       target_precompile_headers(${target} REUSE_FROM lumbricus_dev_pch)
+      target_link_libraries(${target} PRIVATE lumbricus_dev_eigen)
     endif()
   endfunction()
 endif()

@@ -1,0 +1,7 @@
+// The one translation unit that compiles the decompositions cmake/eigen_instances.hpp declares
+// `extern template` (library lumbricus_dev_eigen, linked by every target that uses the PCH).
+#include "eigen_instances.hpp"
+
+namespace Eigen {
+LUMBRICUS_EIGEN_INSTANCES(template)
+}  // namespace Eigen
