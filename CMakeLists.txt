@@ -49,7 +49,7 @@ if(LUMBRICUS_IS_TOP_LEVEL)
   target_compile_options(lumbricus_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
                          -Wno-deprecated-declarations
                          # GCC 12 false positives on copies of odeint steppers holding Eigen states
-                         -Wno-maybe-uninitialized -Wno-uninitialized)
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized> -Wno-uninitialized)
   find_package(Threads REQUIRED)
 
   # What every own executable (tests, examples) compiles with: the library, the warnings and,
@@ -62,17 +62,21 @@ if(LUMBRICUS_IS_TOP_LEVEL)
   # build type's). scripts/run-tests.sh sets -O1: the tests check the same numbers at any level
   # (no -ffast-math, no -march), and -O1 compiles in less CPU time than -O3 (both at once on
   # one machine: test_actuators 22 %, test_control 12 %). The benchmarks (-O3) and the Python
-  # module (-O2/-O3) keep their own flags. Ignored with LUMBRICUS_SANITIZE (-Og there).
+  # module (-O2/-O3) keep their own flags. Ignored with LUMBRICUS_SANITIZE (see below).
   set(LUMBRICUS_DEV_OPTIMIZATION "" CACHE STRING
       "Optimisation flag of the tests and examples, e.g. -O1 (empty: the build type's)")
   if(LUMBRICUS_DEV_OPTIMIZATION AND NOT LUMBRICUS_SANITIZE)
     target_compile_options(lumbricus_dev INTERFACE ${LUMBRICUS_DEV_OPTIMIZATION})
   endif()
+  # -Og -g1 by default: sanitizer builds of this template-heavy code are slow to compile; with
+  # GCC, -Og compiles ~30 % faster than -O1 (test_models) and no slower than -O0 (test_actuators
+  # 77 vs 75 s), runs the suite nearly as fast and keeps the reports readable. .ci/run uses
+  # clang++-14 at -O0 instead (test_actuators 32 s).
+  set(LUMBRICUS_SANITIZE_OPTIMIZATION "-Og" CACHE STRING
+      "Optimisation flag of the tests and examples with LUMBRICUS_SANITIZE")
   if(LUMBRICUS_SANITIZE)
-    # -Og -g1: sanitizer builds of this template-heavy code are slow to compile; -Og compiles
-    # ~30 % faster than -O1 (measured on test_models), runs the suite nearly as fast and keeps
-    # the reports readable.
-    target_compile_options(lumbricus_dev INTERFACE -Og -g1 -fsanitize=address,undefined
+    target_compile_options(lumbricus_dev INTERFACE ${LUMBRICUS_SANITIZE_OPTIMIZATION} -g1
+                           -fsanitize=address,undefined
                            -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
     target_link_options(lumbricus_dev INTERFACE -fsanitize=address,undefined)
     target_compile_definitions(lumbricus_dev INTERFACE LUMBRICUS_SANITIZED=1)

@@ -297,7 +297,8 @@ TEST_CASE("Expansion: the left/right propellers deliver s F while the arms unfol
   const auto xf = run_rk4(base, c, x, 3.0, 0.01);
   CHECK(xe(3) < xf(3));
   CHECK(xe(3) > 0.0);
-  CHECK_THROWS_AS(base.with_expansion(presets::fang2021_propellers(), 0.0, 0.0), invalid_parameter);
+  CHECK_THROWS_AS((void)base.with_expansion(presets::fang2021_propellers(), 0.0, 0.0),
+                  invalid_parameter);
 }
 
 TEST_CASE("Autodiff Jacobian of the actuated model") {

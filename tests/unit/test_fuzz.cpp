@@ -326,7 +326,10 @@ TEST_CASE("fuzz: gait, pipe crawler, transition and real-time loop") {
       CHECK(g.block_size() >= 2);
     });
     probe(o, "GaitKinematics::sample at hostile times", [&] {
-      const GaitKinematics<double> k(GaitParameters(6, 1, 1, 1), h(), h(), h());
+      // Drawn in one order for every compiler (arguments are evaluated in an unspecified order;
+      // GCC's right to left gave these draws).
+      const double efficiency = h(), dt = h(), dl = h();
+      const GaitKinematics<double> k(GaitParameters(6, 1, 1, 1), dl, dt, efficiency);
       const auto s = k.sample(h());
       CHECK(std::isfinite(s.head));
       CHECK(std::isfinite(s.mean));
@@ -357,7 +360,7 @@ TEST_CASE("fuzz: gait, pipe crawler, transition and real-time loop") {
       CHECK(tr.end_time >= t.expanded_time());
     });
   }
-  CHECK_THROWS_WITH_AS(fang2021_transition::transition<SurgeYaw<>>(1e300),
+  CHECK_THROWS_WITH_AS((void)fang2021_transition::transition<SurgeYaw<>>(1e300),
                        doctest::Contains("swim_duration"), invalid_parameter);
 
   for (int i = 0; i < 60; ++i) {

@@ -290,8 +290,11 @@ class RealtimeLoop {
     stats_.clear();
     const scalar_type t_start = t_;
     const auto wall0 = clock::now();
-    const auto period =
-        std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(options_.tick));
+    // The clock's period for pacing only: an unpaced loop may run ticks longer than the clock's
+    // range (~292 years of nanoseconds), whose conversion would overflow.
+    const auto period = options_.paced ? std::chrono::duration_cast<clock::duration>(
+                                             std::chrono::duration<double>(options_.tick))
+                                       : clock::duration::zero();
     auto before = wall0;
     for (std::uint64_t k = 0; k < ticks; ++k) {
       tick_once(controller, observer);
