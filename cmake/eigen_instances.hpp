@@ -1,8 +1,10 @@
-// The dynamic-size Eigen decompositions that the library's analysis headers use (trim,
-// stability, the Newton solver, identification), declared `extern template` for the tests and
-// examples: part of the precompiled umbrella header (LUMBRICUS_PCH), compiled once in
-// cmake/eigen_instances.cpp (lumbricus_dev_eigen) instead of in every translation unit that
-// trims or identifies (~10 s of compile CPU each at -O1). Build-time only: the same code runs.
+// The Eigen decompositions that the library's headers instantiate in many translation units,
+// declared `extern template` for the tests and examples: the dynamic-size ones of the analysis
+// headers (trim, stability, the Newton solver, identification; ~10-30 s of compile CPU per
+// translation unit at -O1), the 6 x 6 LU of the swimming models' mass-matrix inverse and the
+// thrust allocators' SVDs. Part of the precompiled umbrella header (LUMBRICUS_PCH) and of the
+// Python module's sources, compiled once in cmake/eigen_instances.cpp. Build time only: the same
+// code runs.
 #pragma once
 
 #include <Eigen/Dense>
@@ -24,6 +26,9 @@
   prefix void FullPivLU<MatrixXd>::_solve_impl<VectorXd, VectorXd>(const VectorXd&, VectorXd&)     \
       const;                                                                                       \
   prefix class JacobiSVD<MatrixXd>;                                                                \
+  prefix class JacobiSVD<Matrix<double, 6, 4>>;                                                    \
+  prefix class JacobiSVD<Matrix<double, 6, 6>>;                                                    \
+  prefix class PartialPivLU<Matrix<double, 6, 6>>;                                                 \
   prefix void SVDBase<JacobiSVD<MatrixXd>>::_solve_impl<VectorXd, VectorXd>(const VectorXd&,       \
                                                                             VectorXd&) const;
 

@@ -64,6 +64,15 @@ target_compile_options(lumbricus_python PRIVATE -O2)
 # 41 x 41 map from Python was 1.10-1.15x the same map in C++ (python/benchmarks).
 set_source_files_properties(${gen}/analysis_0.cpp ${gen}/analysis_1.cpp PROPERTIES
                             COMPILE_OPTIONS -O3)
+# The Eigen decompositions that the analysis headers use in several of these sources are
+# declared extern template in every source and compiled once, at -O3 like the sweeps
+# (cmake/eigen_instances.hpp, as for the tests and examples).
+set(eigen_instances ${PROJECT_SOURCE_DIR}/cmake/eigen_instances.cpp)
+target_sources(lumbricus_python PRIVATE ${eigen_instances})
+set_source_files_properties(${eigen_instances} PROPERTIES COMPILE_OPTIONS -O3
+                            SKIP_UNITY_BUILD_INCLUSION ON)
+target_compile_options(lumbricus_python PRIVATE
+                       "SHELL:-include ${PROJECT_SOURCE_DIR}/cmake/eigen_instances.hpp")
 if(TARGET lumbricus_json)  # Vehicle.from_json_file / to_json_file (data/vehicles/*.json)
   target_link_libraries(lumbricus_python PRIVATE lumbricus::json)
   target_compile_definitions(lumbricus_python PRIVATE LUMBRICUS_PY_JSON=1)
