@@ -5,7 +5,8 @@
 set -euo pipefail
 # Python bindings (python/): pybind11 and numpy for Debian's python3, pytest for their tests,
 # scipy for python/benchmarks, matplotlib for python/examples; nlohmann-json for vehicle files;
-# gnuplot-nox for the figure tools' --png; doxygen for the API reference.
+# gnuplot-nox for the figure tools' --png; doxygen for the API reference. .ci/run passes
+# clang-14 libclang-rt-14-dev (the compiler of its sanitizer pass and its sanitizer runtimes).
 packages=(cmake make g++ libeigen3-dev libboost-dev doctest-dev libbenchmark-dev gnuplot-nox doxygen
           python3-dev python3-numpy pybind11-dev python3-pybind11 python3-pytest python3-scipy
           python3-matplotlib nlohmann-json3-dev "$@")
