@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -506,4 +507,28 @@ TEST_CASE("wall contact in the paper's 129 mm pipe, and no progress in a too-wid
   CHECK(thrown_parameter([&] {
           (void)PipeCrawler<double>(Gait<6, 1, 1, 1>{}, geometry, 0.09, 1.0, 0.129);
         }) == "dl");
+}
+
+TEST_CASE("kinematics: a stroke or a time whose displacement overflows is refused by name") {
+  const GaitParameters g(6, 1, 1, 1);
+  const double big = std::numeric_limits<double>::max();
+  // The body's shape sums reach about N^2 dl / 2: a stroke beyond max / N^2 is refused.
+  CHECK_THROWS_WITH_AS(GaitKinematics<double>(g, big, 1.0),
+                       doctest::Contains("dl: must be at most"), invalid_parameter);
+  CHECK_NOTHROW(GaitKinematics<double>(g, big / 36.0, 1.0));
+  // A representable stroke whose crawled distance overflows late in the run: every sampler
+  // refuses that time by name, and earlier samples stay finite.
+  const GaitKinematics<double> k(g, 1e300, 1.0);
+  const double late = 1e12;  // within max_actuations() dt, but 1e12 steps of ~1e299 m
+  REQUIRE(late <= GaitKinematics<double>::max_actuations());
+  CHECK(std::isfinite(k.sample(3.0).tail));
+  CHECK_THROWS_WITH_AS((void)k.sample(late), doctest::Contains("t: the crawled distance"),
+                       invalid_parameter);
+  CHECK_THROWS_WITH_AS((void)k.mean_displacement(late), doctest::Contains("t: "),
+                       invalid_parameter);
+  CHECK_THROWS_WITH_AS((void)k.node_displacement(6, late), doctest::Contains("t: "),
+                       invalid_parameter);
+  std::array<double, 7> nodes{};
+  CHECK_THROWS_WITH_AS(k.node_displacements(late, nodes), doctest::Contains("t: "),
+                       invalid_parameter);
 }

@@ -80,6 +80,7 @@ class GaitKinematics {
   /// @brief Kinematics of a gait that anchors (its contracted segments hold the wall).
   /// @param gait the gait (`GaitParameters` or any `Gait<N, k, nA, nR>`)
   /// @param dl the stroke: how much one segment shortens (or lengthens) per actuation [m], > 0
+  ///        and at most the scalar's maximum / N^2 (N segments)
   /// @param dt duration of one actuation [s], > 0
   /// @param efficiency stroke efficiency eta in (0, 1]: fraction of each ideal stroke that
   ///        becomes progress (1 = no slip)
@@ -89,6 +90,15 @@ class GaitKinematics {
     detail::require_positive(dl, "dl");
     detail::require_positive(dt, "dt");
     detail::require_efficiency(efficiency, "efficiency");
+    // The node positions reach N dl and the midpoints' sums about N^2 dl / 2 (N segments).
+    const Scalar n = static_cast<Scalar>(gait.segments());
+    const Scalar dl_max = std::numeric_limits<Scalar>::max() / (n * n);
+    if (!(dl <= dl_max))
+      throw invalid_parameter(
+          "dl", "must be at most " + detail::to_string_value(dl_max) +
+                    " m (the scalar's maximum / N^2, N = " + std::to_string(gait.segments()) +
+                    " segments: beyond it the body's shape overflows; got " +
+                    detail::to_string_value(dl) + " m)");
     step_ = displacement_per_actuation(gait, dl);
   }
 
@@ -130,10 +140,11 @@ class GaitKinematics {
 
   /// @brief Displacement of the mean of the segment midpoints at time t [m]:
   /// eta V dt (n + s(tau)) with n = floor(t / dt), tau = t / dt - n.
-  /// @throws invalid_parameter naming "t" when t is negative or not finite
+  /// @throws invalid_parameter naming "t" when t is negative, not finite, later than
+  /// max_actuations() dt, or its displacement overflows the scalar's range
   [[nodiscard]] Scalar mean_displacement(Scalar t) const {
     const Phase phase = phase_at(t);
-    return mean_at(phase);
+    return finite_at(mean_at(phase), t);
   }
 
   /// @brief Fraction of the stroke dl by which segment j is shortened at time t, in [0, 1]
@@ -161,11 +172,11 @@ class GaitKinematics {
     const Scalar base = mean_at(phase) - shape.mean_now + shape.mean_start;
     Scalar now(0);
     Scalar start(0);
-    out[0] = base;
+    out[0] = finite_at(base, t);
     for (int j = 0; j < N; ++j) {
       now += fraction(j, phase);
       start += initial_fraction(j);
-      out[static_cast<std::size_t>(j) + 1] = base + dl_ * (now - start);
+      out[static_cast<std::size_t>(j) + 1] = finite_at(base + dl_ * (now - start), t);
     }
   }
 
@@ -180,7 +191,7 @@ class GaitKinematics {
     const Shape shape = shape_sums(phase);
     Scalar diff(0);
     for (int j = 0; j < node; ++j) diff += fraction(j, phase) - initial_fraction(j);
-    return mean_at(phase) - shape.mean_now + shape.mean_start + dl_ * diff;
+    return finite_at(mean_at(phase) - shape.mean_now + shape.mean_start + dl_ * diff, t);
   }
 
   /// @brief The latest time a sample can be taken at, in actuations: 2^(digits - 11) of the
@@ -192,14 +203,15 @@ class GaitKinematics {
   }
 
   /// @brief Head, tail and mean displacement at time t (one O(N k) pass).
-  /// @throws invalid_parameter naming "t" (negative, not finite, or later than
-  /// max_actuations() dt)
+  /// @throws invalid_parameter naming "t" (negative, not finite, later than
+  /// max_actuations() dt, or a time whose crawled distance overflows the scalar's range)
   [[nodiscard]] CrawlSample<Scalar> sample(Scalar t) const {
     const Phase phase = phase_at(t);
     const Shape shape = shape_sums(phase);
     const Scalar mean = mean_at(phase);
     const Scalar head = mean - shape.mean_now + shape.mean_start;
-    return CrawlSample<Scalar>{t, head, head + dl_ * (shape.total_now - shape.total_start), mean};
+    const Scalar tail = head + dl_ * (shape.total_now - shape.total_start);
+    return CrawlSample<Scalar>{t, finite_at(head, t), finite_at(tail, t), finite_at(mean, t)};
   }
 
  private:
@@ -228,6 +240,16 @@ class GaitKinematics {
                    detail::to_string_value(t) + " s)");
     const Scalar whole = floor(x);
     return Phase{static_cast<std::int64_t>(whole), Profile::template value<Scalar>(x - whole)};
+  }
+
+  // A displacement at time t, refused (naming "t") when it overflowed the scalar's range.
+  [[nodiscard]] Scalar finite_at(Scalar value, Scalar t) const {
+    if (!std::isfinite(value))
+      throw invalid_parameter(
+          "t", "the crawled distance at t = " + detail::to_string_value(t) +
+                   " s overflows the scalar's range (dl = " + detail::to_string_value(dl_) +
+                   " m per actuation of " + detail::to_string_value(dt_) + " s)");
+    return value;
   }
 
   [[nodiscard]] Scalar mean_at(const Phase& phase) const {
