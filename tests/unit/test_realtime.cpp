@@ -169,6 +169,17 @@ TEST_CASE("RealtimeLoop accepts euler and a plain dopri5, rejects a bad tick") {
   CHECK_THROWS_AS(RealtimeLoop<SixDof<>>(m, SixDof<>::make_state(), 0.0, bad), invalid_parameter);
   bad.tick = std::nan("");
   CHECK_THROWS_AS(RealtimeLoop<SixDof<>>(m, SixDof<>::make_state(), 0.0, bad), invalid_parameter);
+  // Paced, the tick becomes steady_clock deadlines: one beyond max_paced_tick is refused by
+  // name (it overflowed the conversion); unpaced it is only simulated time.
+  bad.tick = 1e300;
+  bad.paced = true;
+  CHECK_THROWS_WITH_AS(RealtimeLoop<SixDof<>>(m, SixDof<>::make_state(), 0.0, bad),
+                       doctest::Contains("tick: must be at most"), invalid_parameter);
+  bad.tick = RealtimeLoop<SixDof<>>::max_paced_tick;
+  CHECK_NOTHROW(RealtimeLoop<SixDof<>>(m, SixDof<>::make_state(), 0.0, bad));
+  bad.paced = false;
+  bad.tick = 1e300;
+  CHECK_NOTHROW(RealtimeLoop<SixDof<>>(m, SixDof<>::make_state(), 0.0, bad));
 }
 
 TEST_CASE("RealtimeLoop: a bad start state is a bad argument, invalid_parameter naming x0") {

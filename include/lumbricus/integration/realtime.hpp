@@ -232,11 +232,16 @@ class RealtimeLoop {
   /// The statistics type.
   using statistics_type = TickStatistics<>;
 
+  /// @brief The longest tick a paced loop takes [s]: an eighth of steady_clock's range (about
+  /// 36 years in nanoseconds), so that the deadlines stay representable.
+  static constexpr double max_paced_tick = 1.15e9;
+
   /// @param model the swimming model (held by reference, must outlive the loop)
   /// @param x0 initial state, @param t0 initial time [s]
   /// @param options tick, pacing, measurement; @param stepper the stepper (its state persists
   /// across ticks and runs); @param load the external load policy, callable (t, x) -> Vector6
-  /// @throws invalid_parameter naming "tick" or "sample_period" for a bad option, or "x0" when
+  /// @throws invalid_parameter naming "tick" (not positive and finite, or above max_paced_tick
+  /// when paced) or "sample_period" for a bad option, or "x0" when
   /// the start state fails Model::check() (non-finite, singular attitude), with check()'s message
   explicit RealtimeLoop(const Model& model, const state_type& x0 = Model::make_state(),
                         scalar_type t0 = scalar_type(0), const RealtimeOptions& options = {},
@@ -245,6 +250,11 @@ class RealtimeLoop {
     if (!(options_.tick > 0.0) || !std::isfinite(options_.tick))
       throw invalid_parameter("tick", "must be positive and finite (got " +
                                           detail::to_string_value(options_.tick) + ")");
+    if (options_.paced && !(options_.tick <= max_paced_tick))
+      throw invalid_parameter("tick", "must be at most " + detail::to_string_value(max_paced_tick) +
+                                          " s when paced (the deadlines are steady_clock times, "
+                                          "about 292 years of nanoseconds; got " +
+                                          detail::to_string_value(options_.tick) + " s)");
     if (!(options_.sample_period >= 0.0) || !std::isfinite(options_.sample_period))
       throw invalid_parameter("sample_period",
                               "must be >= 0 and finite (0: one sample per tick; got " +
