@@ -3,6 +3,8 @@
 // a source of the Python module).
 #include "eigen_instances.hpp"
 
+#ifdef LUMBRICUS_EIGEN_INSTANCES_DECLARED
 namespace Eigen {
 LUMBRICUS_EIGEN_INSTANCES(template)
 }  // namespace Eigen
+#endif

@@ -32,6 +32,11 @@
   prefix void SVDBase<JacobiSVD<MatrixXd>>::_solve_impl<VectorXd, VectorXd>(const VectorXd&,       \
                                                                             VectorXd&) const;
 
+// The member-template signatures above are Eigen 3.4's (Debian's libeigen3-dev); with another
+// Eigen the set is not declared and every translation unit instantiates what it uses, as before.
+#if EIGEN_WORLD_VERSION == 3 && EIGEN_MAJOR_VERSION == 4
+#define LUMBRICUS_EIGEN_INSTANCES_DECLARED 1
 namespace Eigen {
 LUMBRICUS_EIGEN_INSTANCES(extern template)
 }  // namespace Eigen
+#endif

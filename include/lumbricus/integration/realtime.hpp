@@ -152,7 +152,8 @@ class TickStatistics {
 
 /// @brief Options of the real-time loop.
 struct RealtimeOptions {
-  /// Tick length = integration step [s] (1 kHz by default).
+  /// Tick length = integration step [s] (1 kHz by default): positive and finite, and at most
+  /// RealtimeLoop::max_paced_tick when paced.
   double tick = 1e-3;
   /// Sample period of the controller [s], its own rate independent of the tick; 0 (default):
   /// one sample per tick. Sample instants t_0 + j T that fall inside a tick split it: the
