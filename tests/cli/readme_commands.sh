@@ -45,7 +45,7 @@ failed=0
 declare -A seen
 for cmd in "${commands[@]}"; do
   cmd="${cmd%%#*}"                    # drop a trailing shell comment
-  cmd="$(echo "$cmd" | sed 's/[[:space:]]*$//')"
+  cmd="${cmd%"${cmd##*[![:space:]]}"}" # drop trailing blanks (no subshell: ~1300 candidates)
   first="${cmd%% *}"
   is_tool "$first" || continue
   [ -n "${seen[$cmd]:-}" ] && continue
