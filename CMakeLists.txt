@@ -91,6 +91,14 @@ if(LUMBRICUS_IS_TOP_LEVEL)
   if(LUMBRICUS_PCH AND (LUMBRICUS_BUILD_TESTS OR LUMBRICUS_BUILD_EXAMPLES))
     add_library(lumbricus_dev_eigen STATIC cmake/eigen_instances.cpp)
     target_link_libraries(lumbricus_dev_eigen PRIVATE lumbricus_dev)
+    if(LUMBRICUS_BUILD_PYTHON AND NOT LUMBRICUS_SANITIZE)
+      # The Python module links this one copy too (python/CMakeLists.txt): position-independent,
+      # hidden like the module's symbols and at -O3 like its sweeps (the same results at any
+      # level; one compile of ~40 s instead of two).
+      set_target_properties(lumbricus_dev_eigen PROPERTIES POSITION_INDEPENDENT_CODE ON
+                            CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+      set_source_files_properties(cmake/eigen_instances.cpp PROPERTIES COMPILE_OPTIONS -O3)
+    endif()
     add_library(lumbricus_dev_pch OBJECT cmake/pch.cpp)
     target_link_libraries(lumbricus_dev_pch PRIVATE lumbricus_dev)
     target_precompile_headers(lumbricus_dev_pch PRIVATE

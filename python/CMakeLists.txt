@@ -67,10 +67,16 @@ set_source_files_properties(${gen}/analysis_0.cpp ${gen}/analysis_1.cpp PROPERTI
 # The Eigen decompositions that the analysis headers use in several of these sources are
 # declared extern template in every source and compiled once, at -O3 like the sweeps
 # (cmake/eigen_instances.hpp, as for the tests and examples).
-set(eigen_instances ${PROJECT_SOURCE_DIR}/cmake/eigen_instances.cpp)
-target_sources(lumbricus_python PRIVATE ${eigen_instances})
-set_source_files_properties(${eigen_instances} PROPERTIES COMPILE_OPTIONS -O3
-                            SKIP_UNITY_BUILD_INCLUSION ON)
+# (The tests' and examples' lumbricus_dev_eigen where it is built for the module too, see
+# CMakeLists.txt.)
+if(TARGET lumbricus_dev_eigen AND NOT LUMBRICUS_SANITIZE)
+  target_link_libraries(lumbricus_python PRIVATE lumbricus_dev_eigen)
+else()
+  set(eigen_instances ${PROJECT_SOURCE_DIR}/cmake/eigen_instances.cpp)
+  target_sources(lumbricus_python PRIVATE ${eigen_instances})
+  set_source_files_properties(${eigen_instances} PROPERTIES COMPILE_OPTIONS -O3
+                              SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
 target_compile_options(lumbricus_python PRIVATE
                        "SHELL:-include ${PROJECT_SOURCE_DIR}/cmake/eigen_instances.hpp")
 if(TARGET lumbricus_json)  # Vehicle.from_json_file / to_json_file (data/vehicles/*.json)
