@@ -135,9 +135,10 @@ def targets_table(times, pairs, counts_date):
     run = "one run of `scripts/run-benchmarks.sh`" + (f" ({', '.join(when)})" if when else "")
     counted = ("the count table" if counts_date in (None, date) else
                f"the counts of the run of {icount.fmt_date(counts_date)}")
-    out = [f"The targets of #16 and where they stand, from {run}: CPU-time medians, library and "
-           f"hand-written baseline in the same process; the ticks' compute times from the "
-           f"loop's own histogram; instruction ratios from {counted} (callgrind).", "",
+    out = [f"The targets of #16 and where they stand, from {run}: the steps' CPU-time medians, "
+           f"library and hand-written baseline in the same process; the ticks' compute times "
+           f"from the loop's own histogram (wall time, steady_clock); instruction ratios from "
+           f"{counted} (callgrind).", "",
            "| | lumbricus | reference | ratio | target |", "|---|---|---|---|---|"]
     out += ["| " + " | ".join(r) + " |" for r in rows]
     return "\n".join(out) + "\n"
