@@ -202,6 +202,16 @@ Vehicle<double, 4> direct_only_vehicle() {
   return kVehicle.with_damping(d);
 }
 
+// Only the direct terms and a restoring term (W != B, r_b above r_g): the full kernel (out of
+// line) with the direct damping form, where the two vehicles above take the lean one (inlined,
+// no restoring) and the full one with every damping term.
+Vehicle<double, 4> direct_restoring_vehicle() {
+  Restoring<double> g = kVehicle.restoring();
+  g.buoyancy = 0.97 * g.weight;
+  g.r_b = Vector3<double>(0.01, -0.02, -0.03);
+  return direct_only_vehicle().with_restoring(g);
+}
+
 template <class Model>
 void check_kernel_equals_general(const Vehicle<double, 4>& v, double tol) {
   using S = typename Model::scalar_type;
@@ -240,6 +250,7 @@ TEST_CASE_TEMPLATE("the structured derivative kernel equals the general path", M
   check_kernel_equals_general<Model>(kVehicle, tol);
   check_kernel_equals_general<Model>(busy_diagonal_vehicle(), tol);
   check_kernel_equals_general<Model>(direct_only_vehicle(), tol);
+  check_kernel_equals_general<Model>(direct_restoring_vehicle(), tol);
 }
 
 TEST_CASE("the kernel is taken only where the structure allows it") {

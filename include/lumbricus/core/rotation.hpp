@@ -11,6 +11,32 @@
 namespace lumbricus {
 
 namespace detail {
+/// @brief The sine and cosine of an angle a [rad] into s and c, each left in a register.
+///
+/// For double and float on x86 with GCC or clang, an empty `asm` that the optimiser cannot see
+/// through holds each result (it emits no instruction). Without it, GCC combines sin(a) and
+/// cos(a) into one `sincos` call, which stores the two results to memory one by one, and its
+/// SLP vectoriser may then load them back as one 16-byte packet (e.g. for u cos(psi) and
+/// u sin(psi)). A load spanning two earlier stores cannot be forwarded from them: the load
+/// waits for the stores to retire, a stall on the dependency chain of every stage (measured:
+/// a SurgeYaw rk4 step 1.32x the hand-written one with the packet load, 0.99x without;
+/// docs/performance.md, "What the library does to be fast"). The values are unchanged bit for
+/// bit. Other scalars (autodiff) and compilers take sin and cos plainly.
+template <class Scalar>
+[[gnu::always_inline]] inline void sin_cos(const Scalar& a, Scalar& s, Scalar& c) {
+  using std::cos;
+  using std::sin;
+  s = sin(a);
+  c = cos(a);
+#if (defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__)) && \
+    defined(__SSE2__)
+  if constexpr (std::is_same_v<Scalar, double> || std::is_same_v<Scalar, float>) {
+    asm("" : "+x"(s));
+    asm("" : "+x"(c));
+  }
+#endif
+}
+
 /// @brief The ZYX rotation matrix R = Rz(psi) Ry(theta) Rx(phi) (body -> global) from the
 /// cosines and sines of roll phi (cf, sf), pitch theta (ct, st) and yaw psi (cp, sp): the one
 /// element-by-element form that rotation_zyx() and the Euler attitude's rotation_and_rates()
@@ -38,10 +64,10 @@ template <class Scalar>
 /// @param phi roll [rad], @param theta pitch (nose up positive) [rad], @param psi yaw [rad]
 template <class Scalar>
 Matrix3<Scalar> rotation_zyx(const Scalar& phi, const Scalar& theta, const Scalar& psi) {
-  using std::cos;
-  using std::sin;
-  const Scalar cf = cos(phi), sf = sin(phi), ct = cos(theta), st = sin(theta), cp = cos(psi),
-               sp = sin(psi);
+  Scalar cf, sf, ct, st, cp, sp;
+  detail::sin_cos(phi, sf, cf);
+  detail::sin_cos(theta, st, ct);
+  detail::sin_cos(psi, sp, cp);
   return detail::rotation_zyx_from(cf, sf, ct, st, cp, sp);
 }
 

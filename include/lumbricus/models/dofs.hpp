@@ -166,7 +166,8 @@ struct EulerAttitude {
       } else if constexpr (!has_phi && !has_theta && !has_psi) {
         return Matrix3<Scalar>::Identity();
       } else if constexpr (has_psi && !has_phi && !has_theta) {
-        const Scalar c = cos(a(2)), s = sin(a(2));
+        Scalar c, s;
+        detail::sin_cos(a(2), s, c);
         Matrix3<Scalar> R = Matrix3<Scalar>::Identity();
         R(0, 0) = c;
         R(0, 1) = -s;
@@ -174,7 +175,8 @@ struct EulerAttitude {
         R(1, 1) = c;
         return R;
       } else if constexpr (has_theta && !has_phi && !has_psi) {
-        const Scalar c = cos(a(1)), s = sin(a(1));
+        Scalar c, s;
+        detail::sin_cos(a(1), s, c);
         Matrix3<Scalar> R = Matrix3<Scalar>::Identity();
         R(0, 0) = c;
         R(0, 2) = s;
@@ -199,8 +201,10 @@ struct EulerAttitude {
         using std::cos;
         using std::sin;
         const Vector3<Scalar> a = angles(x);
-        const Scalar cf = cos(a(0)), sf = sin(a(0)), ct = cos(a(1)), st = sin(a(1)), cp = cos(a(2)),
-                     sp = sin(a(2));
+        Scalar cf, sf, ct, st, cp, sp;
+        detail::sin_cos(a(0), sf, cf);
+        detail::sin_cos(a(1), st, ct);
+        detail::sin_cos(a(2), sp, cp);
         R = detail::rotation_zyx_from(cf, sf, ct, st, cp, sp);
         const Scalar tt = st / ct;
         T(0, 0) = Scalar(1);

@@ -185,6 +185,7 @@ class SwimmingModel {
     has_current_ = !current_.is_zero();
     time_varying_ = current_.is_time_varying();
     kernel_ = kernel_structure_ && !has_current_;
+    kernel_lean_ = kernel_ && direct_damping_ && !has_restoring_;
     if (time_varying_) fluid_mass_ = g.buoyancy * vehicle_.rigid_body().mass() / g.weight;
   }
   /// @copydoc set_current
@@ -293,7 +294,9 @@ class SwimmingModel {
   /// the paper's robot). The kernel evaluates only the active rows, drops at compile time every
   /// Coriolis and kinematic term of a held velocity, and, when the damping holds only the
   /// direct terms (X_u, X_u|u|, ..., N_r, N_r|r|), every other damping term; restoring and
-  /// lift-type terms are kept. Changes with set_current().
+  /// lift-type terms are kept. With direct damping only and no restoring term (the paper's
+  /// robot) the kernel is inlined into the stepper; otherwise it is one out-of-line call, as
+  /// the general path is. Changes with set_current().
   [[nodiscard]] bool uses_kernel() const { return kernel_; }
   /// @brief The state derivative without a time: for a model whose current does not vary in
   /// time (none, or constant). @throws simulation_error if the current varies in time.
@@ -327,32 +330,60 @@ class SwimmingModel {
   }
 
   // The derivative at time t for the active rows tau_a of the body load; AllowKernel = false
-  // forces the general path.
+  // forces the general path. The lean kernel (direct damping only, no restoring: the paper's
+  // robot) is inlined into the stepper; the full kernel and the general path are one call.
   template <bool AllowKernel = true>
   [[gnu::always_inline]] inline void derivative_active(const state_type& x,
                                                        const velocity_vector& tau_a,
                                                        state_type& dxdt, const Scalar& t) const {
     if constexpr (AllowKernel && std::is_floating_point_v<Scalar>) {
-      if (kernel_) {  // small and inlined into the stepper; the general path is a call
-        const Vector6<Scalar> nu = velocity(x);
-        Matrix3<Scalar> R;
-        typename attitude_policy::rates_type T;
-        attitude_policy::rotation_and_rates(x, R, T);
-        kernel_kinetics(nu, R, tau_a, dxdt);
-        // eta_dot = J(eta) nu, the positions from the pruned R nu (kernel_position_rates)
-        attitude_policy::kinematics(x, kernel_position_rates(nu, R), nu, T, dxdt);
+      // Small and inlined. Nothing on this path calls out: a call, even on a branch not taken,
+      // made the compiler keep the stage's values in memory around it (1.05-1.15x slower
+      // steps; docs/performance.md, "What the library does to be fast").
+      if (kernel_lean_) {
+        kernel_derivative<true>(x, tau_a, dxdt);
         return;
       }
     }
     // By value: the addresses of the stepper's stage buffers do not escape into the out-of-line
-    // general path, so the compiler may keep them in registers on the kernel path.
-    dxdt = derivative_general_path(x, tau_a, t);
+    // call, so the compiler may keep them in registers on the kernel path.
+    dxdt = derivative_out_of_line(x, tau_a, t, AllowKernel);
+  }
+
+  // The kernel (see uses_kernel()). Lean: direct damping only and no restoring (kernel_lean_),
+  // nothing else compiled in; else the full kernel: the damping in the direct form or every
+  // term of the active rows, and the restoring term where it is not zero.
+  template <bool Lean>
+  [[gnu::always_inline]] inline void kernel_derivative(const state_type& x,
+                                                       const velocity_vector& tau_a,
+                                                       state_type& dxdt) const {
+    const Vector6<Scalar> nu = velocity(x);
+    Matrix3<Scalar> R;
+    typename attitude_policy::rates_type T;
+    attitude_policy::rotation_and_rates(x, R, T);
+    kernel_kinetics<Lean>(nu, R, tau_a, dxdt);
+    // eta_dot = J(eta) nu, the positions from the pruned R nu (kernel_position_rates)
+    attitude_policy::kinematics(x, kernel_position_rates(nu, R), nu, T, dxdt);
+  }
+
+  // The out-of-line derivative: the full kernel where the kernel is allowed and taken but not
+  // lean, else the general path.
+  [[gnu::noinline]] state_type derivative_out_of_line(const state_type x,
+                                                      const velocity_vector tau_a, const Scalar t,
+                                                      bool allow_kernel) const {
+    state_type dxdt;
+    if constexpr (std::is_floating_point_v<Scalar>) {
+      if (allow_kernel && kernel_) {
+        kernel_derivative<false>(x, tau_a, dxdt);
+        return dxdt;
+      }
+    }
+    return derivative_general_path(x, tau_a, t);
   }
 
   // The general path: dense products, every damping term of the active rows, the current.
-  [[gnu::noinline]] state_type derivative_general_path(const state_type x,
-                                                       const velocity_vector tau_a,
-                                                       const Scalar t) const {
+  state_type derivative_general_path(const state_type& x, const velocity_vector& tau_a,
+                                     const Scalar& t) const {
     state_type dxdt;
     Eigen::Matrix<Scalar, velocity_size, 1> nu_a = x.template tail<velocity_size>();
     const Vector6<Scalar> nu = velocity(x);
@@ -362,7 +393,7 @@ class SwimmingModel {
     // Right-hand side: tau - C_RB(nu) nu - C_A(nu_r) nu_r - d(nu_r) - g(eta) + M_A nu_c_dot,
     // gathered to the active rows before it is summed (the inactive rows are then dead code).
     Eigen::Matrix<Scalar, velocity_size, 1> rhs_a;
-    Vector3<Scalar> v_c;  // v_c(t), global frame (set on the current path only)
+    Vector3<Scalar> v_c = Vector3<Scalar>::Zero();  // v_c(t), global frame (current path only)
     if (has_current_) {
       // nu = nu_r + nu_c: the state holds nu_r (inactive components 0).
       v_c = time_varying_ ? current_.at(t) : current_.velocity;
@@ -467,6 +498,7 @@ class SwimmingModel {
       if (rest.*(e.member) != Scalar(0)) direct_damping_ = false;
     kernel_structure_ = diagonal;
     kernel_ = kernel_structure_ && !has_current_;
+    kernel_lean_ = kernel_ && direct_damping_ && !has_restoring_;
   }
 
   static constexpr bool active(int k) { return ((active_mask() >> k) & 1u) != 0u; }
@@ -515,12 +547,12 @@ class SwimmingModel {
     }
   }
 
-  template <int... I>
+  template <bool Lean, int... I>
   [[gnu::always_inline]] inline void kernel_rows(const Scalar* n, const Scalar* a,
                                                  const Vector6<Scalar>& nu,
                                                  const velocity_vector& tau_a, velocity_vector& rhs,
                                                  std::integer_sequence<int, I...>) const {
-    if (direct_damping_) {
+    if (Lean || direct_damping_) {
       // (tau - c_lin v) first: it does not wait for the velocity's quadratic term, so the
       // dependency chain of a stage is v -> c_quad v|v| -> rhs (the hand-written order).
       using std::abs;
@@ -535,6 +567,7 @@ class SwimmingModel {
   }
 
   // M_aa nu_dot = tau - C(nu) nu - d(nu) - g(eta), M diagonal on the active columns.
+  template <bool Lean>
   [[gnu::always_inline]] inline void kernel_kinetics(const Vector6<Scalar>& nu,
                                                      const Matrix3<Scalar>& R,
                                                      const velocity_vector& tau_a,
@@ -543,12 +576,19 @@ class SwimmingModel {
     Scalar a[6];
     for (int i = 0; i < velocity_size; ++i) a[idx(i)] = mass_diag_[idx(i)] * n[idx(i)];
     velocity_vector rhs;
-    kernel_rows(n, a, nu, tau_a, rhs, std::make_integer_sequence<int, velocity_size>{});
-    if (has_restoring_) {
-      const Vector6<Scalar> g = vehicle_.restoring().term(R);
-      for (int i = 0; i < velocity_size; ++i) rhs(i) -= g(idx(i));
-    }
+    kernel_rows<Lean>(n, a, nu, tau_a, rhs, std::make_integer_sequence<int, velocity_size>{});
+    if (!Lean && has_restoring_)
+      kernel_restoring(R, rhs, std::make_integer_sequence<int, velocity_size>{});
     for (int i = 0; i < velocity_size; ++i) dxdt(pose_size + i) = minv_diag_[i] * rhs(i);
+  }
+
+  // rhs -= g(eta) on the active rows, inlined (a call here would make the compiler save the
+  // stage's live values around it even when has_restoring_ is false).
+  template <int... I>
+  [[gnu::always_inline]] inline void kernel_restoring(const Matrix3<Scalar>& R,
+                                                      velocity_vector& rhs,
+                                                      std::integer_sequence<int, I...>) const {
+    ((rhs(I) -= vehicle_.restoring().template term_component<idx(I)>(R)), ...);
   }
 
   // The NED velocity R nu of the kernel, with the products of held linear velocities dropped:
@@ -622,6 +662,7 @@ class SwimmingModel {
   bool Minv_diagonal_ = false;
   bool kernel_structure_ = false;  // diagonal active mass columns (floating-point scalars only)
   bool kernel_ = false;            // kernel_structure_ and no current: derivative() uses the kernel
+  bool kernel_lean_ = false;       // kernel_, direct_damping_, no restoring: inlined in the stepper
   bool direct_damping_ = false;    // damping holds only the direct terms (lin, quadratic |.|)
   Scalar damp_lin_[6] = {}, damp_quad_[6] = {};  // X_u..N_r and X_uu..N_r|r|
   Scalar mass_diag_[6] = {};                     // M(k, k), M = M_RB + M_A

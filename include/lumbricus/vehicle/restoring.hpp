@@ -34,12 +34,29 @@ struct Restoring {
   /// global): with f_g = R^T [0 0 W] and f_b = -R^T [0 0 B], g = -[f_g + f_b ; r_g x f_g +
   /// r_b x f_b]. The load on the body is load(R) = -g.
   [[nodiscard]] Vector6<Scalar> term(const Matrix3<Scalar>& R) const {
-    const Vector3<Scalar> down = R.transpose().col(2);  // R^T e_z
-    const Vector3<Scalar> fg = weight * down, fb = -buoyancy * down;
     Vector6<Scalar> g;
-    g.template head<3>() = -(fg + fb);
-    g.template tail<3>() = -(r_g.cross(fg) + r_b.cross(fb));
+    g(0) = term_component<0>(R);
+    g(1) = term_component<1>(R);
+    g(2) = term_component<2>(R);
+    g(3) = term_component<3>(R);
+    g(4) = term_component<4>(R);
+    g(5) = term_component<5>(R);
     return g;
+  }
+  /// @brief Component K (0..5: X Y Z K M N) of term(R) [N or N m], the same arithmetic, inlined:
+  /// a model's derivative kernel takes only the rows it holds, with no call on its stage chain.
+  template <int K>
+  [[nodiscard, gnu::always_inline]] inline Scalar term_component(const Matrix3<Scalar>& R) const {
+    static_assert(K >= 0 && K < 6, "Restoring::term_component: K must be 0..5 (X Y Z K M N)");
+    // down = R^T e_z (row 2 of R), f_g = W down, f_b = -B down
+    if constexpr (K < 3) {
+      return -(weight * R(2, K) + -buoyancy * R(2, K));
+    } else {
+      constexpr int p = (K - 3 + 1) % 3, q = (K - 3 + 2) % 3;  // (r x f)_k = r_p f_q - r_q f_p
+      const Scalar fg_p = weight * R(2, p), fg_q = weight * R(2, q);
+      const Scalar fb_p = -buoyancy * R(2, p), fb_q = -buoyancy * R(2, q);
+      return -((r_g(p) * fg_q - r_g(q) * fg_p) + (r_b(p) * fb_q - r_b(q) * fb_p));
+    }
   }
   /// @brief The restoring load on the body -g(eta) = [f_g + f_b ; r_g x f_g + r_b x f_b]
   /// [N, N m], body frame (gravity at r_g, buoyancy at r_b): it enters M nu_dot = sum of loads
