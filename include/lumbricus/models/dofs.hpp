@@ -253,7 +253,10 @@ struct EulerAttitude {
     static void check(const State& x, double t) {
       if constexpr (can_be_singular) {
         const double th = detail::value_of(angles(x)(1));
-        if (std::cos(th) < singularity_threshold)
+        // |theta| <= 1.57 rad: cos(theta) >= cos(1.57) = 7.96e-4 > singularity_threshold, so the
+        // cosine (a call, on every tick of a RealtimeLoop) is taken only outside that band.
+        static_assert(singularity_threshold < 7.9e-4, "the fast band of check() needs it");
+        if (!(std::abs(th) <= 1.57) && std::cos(th) < singularity_threshold)
           throw simulation_error("Euler attitude singular at t = " + detail::to_string_value(t) +
                                      " s: theta = " + detail::to_string_value(th) +
                                      " rad is at +-90 deg; use QuaternionAttitude",
