@@ -166,7 +166,8 @@ struct EulerAttitude {
       } else if constexpr (!has_phi && !has_theta && !has_psi) {
         return Matrix3<Scalar>::Identity();
       } else if constexpr (has_psi && !has_phi && !has_theta) {
-        const Scalar c = cos(a(2)), s = sin(a(2));
+        Scalar c, s;
+        detail::sin_cos(a(2), s, c);
         Matrix3<Scalar> R = Matrix3<Scalar>::Identity();
         R(0, 0) = c;
         R(0, 1) = -s;
@@ -174,7 +175,8 @@ struct EulerAttitude {
         R(1, 1) = c;
         return R;
       } else if constexpr (has_theta && !has_phi && !has_psi) {
-        const Scalar c = cos(a(1)), s = sin(a(1));
+        Scalar c, s;
+        detail::sin_cos(a(1), s, c);
         Matrix3<Scalar> R = Matrix3<Scalar>::Identity();
         R(0, 0) = c;
         R(0, 2) = s;
@@ -199,8 +201,10 @@ struct EulerAttitude {
         using std::cos;
         using std::sin;
         const Vector3<Scalar> a = angles(x);
-        const Scalar cf = cos(a(0)), sf = sin(a(0)), ct = cos(a(1)), st = sin(a(1)), cp = cos(a(2)),
-                     sp = sin(a(2));
+        Scalar cf, sf, ct, st, cp, sp;
+        detail::sin_cos(a(0), sf, cf);
+        detail::sin_cos(a(1), st, ct);
+        detail::sin_cos(a(2), sp, cp);
         R = detail::rotation_zyx_from(cf, sf, ct, st, cp, sp);
         const Scalar tt = st / ct;
         T(0, 0) = Scalar(1);
@@ -249,7 +253,10 @@ struct EulerAttitude {
     static void check(const State& x, double t) {
       if constexpr (can_be_singular) {
         const double th = detail::value_of(angles(x)(1));
-        if (std::cos(th) < singularity_threshold)
+        // |theta| <= 1.57 rad: cos(theta) >= cos(1.57) = 7.96e-4 > singularity_threshold, so the
+        // cosine (a call, on every tick of a RealtimeLoop) is taken only outside that band.
+        static_assert(singularity_threshold < 7.9e-4, "the fast band of check() needs it");
+        if (!(std::abs(th) <= 1.57) && std::cos(th) < singularity_threshold)
           throw simulation_error("Euler attitude singular at t = " + detail::to_string_value(t) +
                                      " s: theta = " + detail::to_string_value(th) +
                                      " rad is at +-90 deg; use QuaternionAttitude",
