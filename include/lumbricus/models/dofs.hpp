@@ -159,8 +159,6 @@ struct EulerAttitude {
     /// @brief The rotation R (body -> NED) of Euler angles a = [phi theta psi] [rad], from the
     /// angles that can move only (the trigonometry of the others, identically 0, is skipped).
     static Matrix3<Scalar> rotation_of(const Vector3<Scalar>& a) {
-      using std::cos;
-      using std::sin;
       if constexpr (has_phi && has_theta && has_psi) {
         return rotation_zyx<Scalar>(a(0), a(1), a(2));
       } else if constexpr (!has_phi && !has_theta && !has_psi) {
@@ -198,8 +196,6 @@ struct EulerAttitude {
     [[gnu::always_inline]] static inline void rotation_and_rates(const State& x, Matrix3<Scalar>& R,
                                                                  rates_type& T) {
       if constexpr (can_be_singular) {
-        using std::cos;
-        using std::sin;
         const Vector3<Scalar> a = angles(x);
         Scalar cf, sf, ct, st, cp, sp;
         detail::sin_cos(a(0), sf, cf);
