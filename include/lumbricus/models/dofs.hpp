@@ -147,8 +147,9 @@ struct EulerAttitude {
       return eta;
     }
     /// @brief The Euler angles [phi theta psi] [rad] of x (the held ones 0).
+    /// Inlined: an out-of-line call here, on every stage, returned the angles through memory.
     template <class State>
-    static Vector3<Scalar> angles(const State& x) {
+    [[gnu::always_inline]] static inline Vector3<Scalar> angles(const State& x) {
       Vector3<Scalar> a = Vector3<Scalar>::Zero();
       for (int i = 0; i < pose_size; ++i) {
         const int k = pose_index[static_cast<std::size_t>(i)];

@@ -279,14 +279,14 @@ class SwimmingModel {
   /// both give the same result to round-off.
   [[gnu::always_inline]] inline void derivative(const state_type& x, const force_type& f,
                                                 state_type& dxdt, const Scalar& t) const {
-    derivative_active(x, velocity_vector(B_a_ * f), dxdt, t);  // only the active rows of B f
+    derivative_active(x, active_load(f), dxdt, t);  // only the active rows of B f
   }
   /// @brief The state derivative at time t [s] for thrust forces f [N] by the general path
   /// (dense mass-matrix products, every damping term of the active rows), never the kernel:
   /// the reference the kernel is tested against. Same arguments and units as derivative().
   void derivative_general(const state_type& x, const force_type& f, state_type& dxdt,
                           const Scalar& t) const {
-    derivative_active<false>(x, velocity_vector(B_a_ * f), dxdt, t);
+    derivative_active<false>(x, active_load(f), dxdt, t);
   }
   /// @brief Whether derivative() takes the structured scalar kernel: a floating-point scalar,
   /// no current, and a mass matrix M = M_RB + M_A whose active columns are diagonal (no
@@ -302,7 +302,7 @@ class SwimmingModel {
   /// time (none, or constant). @throws simulation_error if the current varies in time.
   void derivative(const state_type& x, const force_type& f, state_type& dxdt) const {
     require_time_invariant();
-    derivative_active(x, velocity_vector(B_a_ * f), dxdt, Scalar(0));
+    derivative_active(x, active_load(f), dxdt, Scalar(0));
   }
 
   /// @brief The state derivative at time t [s] for a generalised body load tau = [X Y Z K M N]
@@ -323,6 +323,20 @@ class SwimmingModel {
  private:
   using velocity_vector = Eigen::Matrix<Scalar, velocity_size, 1>;
 
+  // The active rows of the thrusters' load, tau_a = B_a f [N, N m], as plain scalar loops in
+  // Eigen's order (column j added after column j - 1: the same sums as B_a_ * f). Inlined:
+  // Eigen's product was an out-of-line call on every stage of the six-DOF, planar and
+  // vertical steps, its result returned through memory.
+  [[gnu::always_inline]] inline velocity_vector active_load(const force_type& f) const {
+    velocity_vector tau_a;
+    for (int i = 0; i < velocity_size; ++i) {
+      Scalar s = B_a_(i, 0) * f(0);
+      for (int j = 1; j < NumThrusters; ++j) s += B_a_(i, j) * f(j);
+      tau_a(i) = s;
+    }
+    return tau_a;
+  }
+
   void require_time_invariant() const {
     if (time_varying_)
       throw simulation_error(
@@ -340,7 +354,9 @@ class SwimmingModel {
       // Small and inlined. Nothing on this path calls out: a call, even on a branch not taken,
       // made the compiler keep the stage's values in memory around it (1.05-1.15x slower
       // steps; docs/performance.md, "What the library does to be fast").
-      if (kernel_lean_) {
+      // [[likely]]: laid out as the fall-through (GCC took the early return for the rare case
+      // and jumped to the kernel on every stage).
+      if (kernel_lean_) [[likely]] {
         kernel_derivative<true>(x, tau_a, dxdt);
         return;
       }
