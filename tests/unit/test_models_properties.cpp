@@ -253,6 +253,53 @@ TEST_CASE_TEMPLATE("the structured derivative kernel equals the general path", M
   check_kernel_equals_general<Model>(direct_restoring_vehicle(), tol);
 }
 
+namespace {
+// The derivative at x and at x with every position moved by 100 m (positions are the first
+// pose states) must agree bit for bit: on the lean kernel, the full kernel, the general path
+// and in a constant and an accelerating current.
+template <class Model>
+void check_translation_invariant(const Model& m, double t) {
+  Vector6<double> eta, nu;
+  eta << 0.3, -0.4, 0.2, 0.1, -0.2, 0.7;
+  nu << 0.6, -0.1, 0.05, 0.2, -0.1, 0.3;
+  const auto x = Model::make_state(eta, nu);
+  auto moved = x;
+  int positions = 0;
+  for (int k = 0; k < 3; ++k) positions += Model::attitude_policy::holds_position(k) ? 1 : 0;
+  REQUIRE(positions >= 1);
+  for (int i = 0; i < positions; ++i) moved(i) += 100.0 * (i + 1);
+  const typename Model::force_type f = Model::force_type::Constant(3.0);
+  typename Model::state_type a, b, ga, gb;
+  m.derivative(x, f, a, t);
+  m.derivative(moved, f, b, t);
+  m.derivative_general(x, f, ga, t);
+  m.derivative_general(moved, f, gb, t);
+  for (int i = 0; i < Model::state_size; ++i) {
+    INFO(Model::state_name(i));
+    CHECK(a(i) == b(i));
+    CHECK(ga(i) == gb(i));
+  }
+}
+}  // namespace
+
+TEST_CASE_TEMPLATE("the derivative does not depend on the position (translation invariance)", Model,
+                   Surge<>, Heave<>, SurgeYaw<>, Planar<>, Vertical<>, SixDof<>,
+                   SixDof<double, QuaternionAttitude>) {
+  // A current along the held positions only (a model refuses one along a held-still axis).
+  Vector3<double> vc = Vector3<double>::Zero();
+  for (int k = 0; k < 3; ++k)
+    if (Model::attitude_policy::holds_position(k)) vc(k) = 0.2 + 0.1 * k;
+  const Model lean(kVehicle);
+  REQUIRE(lean.uses_kernel());
+  check_translation_invariant(lean, 0.0);
+  check_translation_invariant(Model(busy_diagonal_vehicle()), 0.0);
+  check_translation_invariant(Model(kVehicle, Current<double>{vc}), 0.0);
+  check_translation_invariant(
+      Model(busy_diagonal_vehicle(),
+            Current<double>::uniform_acceleration(vc, Vector3<double>(0.5 * vc), 0.0, 10.0)),
+      2.5);
+}
+
 TEST_CASE("the kernel is taken only where the structure allows it") {
   CHECK(SixDof<>(kVehicle).uses_kernel());
   CHECK(SurgeYaw<>(kVehicle).uses_kernel());

@@ -89,10 +89,13 @@ Matrix3<Scalar> euler_rate_matrix(const Scalar& phi, const Scalar& theta) {
 /// @brief Rotation matrix (body -> global) of the unit quaternion q = [qw qx qy qz].
 /// Class invariant expected from callers: |q| = 1 (the matrix is computed from q / |q|).
 template <class Scalar>
-[[gnu::always_inline]] inline Matrix3<Scalar> rotation_quaternion(const Vector4<Scalar>& q_in) {
+[[gnu::always_inline]] inline Matrix3<Scalar> rotation_quaternion(const Scalar& qw,
+                                                                  const Scalar& qx,
+                                                                  const Scalar& qy,
+                                                                  const Scalar& qz) {
   using std::sqrt;
-  const Scalar n = sqrt(q_in.squaredNorm());
-  const Scalar w = q_in(0) / n, x = q_in(1) / n, y = q_in(2) / n, z = q_in(3) / n;
+  const Scalar n = sqrt(qw * qw + qx * qx + qy * qy + qz * qz);
+  const Scalar w = qw / n, x = qx / n, y = qy / n, z = qz / n;
   Matrix3<Scalar> R;  // element by element: Eigen's comma initializer is not always inlined
   R(0, 0) = 1 - 2 * (y * y + z * z);
   R(0, 1) = 2 * (x * y - z * w);
@@ -104,6 +107,11 @@ template <class Scalar>
   R(2, 1) = 2 * (y * z + x * w);
   R(2, 2) = 1 - 2 * (x * x + y * y);
   return R;
+}
+/// @brief rotation_quaternion of q = [qw qx qy qz] as a vector.
+template <class Scalar>
+[[gnu::always_inline]] inline Matrix3<Scalar> rotation_quaternion(const Vector4<Scalar>& q) {
+  return rotation_quaternion<Scalar>(q(0), q(1), q(2), q(3));
 }
 
 /// @brief Quaternion rate q_dot = 1/2 q (x) [0, omega] for body angular velocity omega [rad/s].

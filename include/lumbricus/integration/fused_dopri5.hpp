@@ -145,24 +145,29 @@ class fused_dopri5
     const Value c1 = dt * q(35, 384), c3 = dt * q(500, 1113), c4 = dt * q(125, 192),
                 c5 = dt * q(-2187, 6784), c6 = dt * q(11, 84);
     state_type y;
+    // k2 is a local: neither the 5th-order solution, the error estimate nor the dense output
+    // takes it (b2 = e2 = 0), so where the system call is inlined the compiler may drop the rows
+    // of k2 that only feed rows of the later stages that no derivative reads (for the paper's
+    // robot: the positions, and with them one sincos per step).
+    deriv_type k2;
     for (int e = 0; e < n; ++e) y(e) = in(e) + a21 * k1(e);
-    fused_detail::call_system(system, y, k2_, t + dt * q(1, 5));
-    for (int e = 0; e < n; ++e) y(e) = in(e) + a31 * k1(e) + a32 * k2_(e);
+    fused_detail::call_system(system, y, k2, t + dt * q(1, 5));
+    for (int e = 0; e < n; ++e) y(e) = in(e) + a31 * k1(e) + a32 * k2(e);
     fused_detail::call_system(system, y, k3_, t + dt * q(3, 10));
-    for (int e = 0; e < n; ++e) y(e) = in(e) + a41 * k1(e) + a42 * k2_(e) + a43 * k3_(e);
+    for (int e = 0; e < n; ++e) y(e) = in(e) + a41 * k1(e) + a42 * k2(e) + a43 * k3_(e);
     fused_detail::call_system(system, y, k4_, t + dt * q(4, 5));
     for (int e = 0; e < n; ++e)
-      y(e) = in(e) + a51 * k1(e) + a52 * k2_(e) + a53 * k3_(e) + a54 * k4_(e);
+      y(e) = in(e) + a51 * k1(e) + a52 * k2(e) + a53 * k3_(e) + a54 * k4_(e);
     fused_detail::call_system(system, y, k5_, t + dt * q(8, 9));
     for (int e = 0; e < n; ++e)
-      y(e) = in(e) + a61 * k1(e) + a62 * k2_(e) + a63 * k3_(e) + a64 * k4_(e) + a65 * k5_(e);
+      y(e) = in(e) + a61 * k1(e) + a62 * k2(e) + a63 * k3_(e) + a64 * k4_(e) + a65 * k5_(e);
     fused_detail::call_system(system, y, k6_, t + dt);
     for (int e = 0; e < n; ++e)
       out(e) = in(e) + c1 * k1(e) + c3 * k3_(e) + c4 * k4_(e) + c5 * k5_(e) + c6 * k6_(e);
   }
 
-  deriv_type k2_ = deriv_type::Zero(), k3_ = deriv_type::Zero(), k4_ = deriv_type::Zero(),
-             k5_ = deriv_type::Zero(), k6_ = deriv_type::Zero();
+  deriv_type k3_ = deriv_type::Zero(), k4_ = deriv_type::Zero(), k5_ = deriv_type::Zero(),
+             k6_ = deriv_type::Zero();
 };
 
 }  // namespace steppers

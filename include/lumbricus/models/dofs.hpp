@@ -326,7 +326,7 @@ struct QuaternionAttitude {
     template <class State>
     [[gnu::always_inline]] static inline void rotation_and_rates(const State& x, Matrix3<Scalar>& R,
                                                                  rates_type& /*T*/) {
-      R = rotation_quaternion<Scalar>(x.template segment<4>(3));
+      R = rotation_quaternion<Scalar>(x(3), x(4), x(5), x(6));
     }
     /// @brief The pose rates of eta_dot = J(eta) nu into dxdt: the position from the global
     /// velocity p_dot (NED [m/s]: R times the linear body velocity, plus the current), the
@@ -336,9 +336,12 @@ struct QuaternionAttitude {
                                                          const Vector3<Scalar>& p_dot,
                                                          const Vector6<Scalar>& nu,
                                                          const rates_type& /*T*/, State& dxdt) {
-      dxdt.template head<3>() = p_dot;
-      dxdt.template segment<4>(3) =
-          quaternion_rate<Scalar>(x.template segment<4>(3), nu.template tail<3>());
+      // Element by element from scalars (no Vector4 of the state's odd-offset segment: packet
+      // copies of it straddle the stepper's packet stores and cannot be forwarded).
+      const Vector4<Scalar> q_dot = quaternion_rate<Scalar>(Vector4<Scalar>(x(3), x(4), x(5), x(6)),
+                                                            Vector3<Scalar>(nu(3), nu(4), nu(5)));
+      for (int i = 0; i < 3; ++i) dxdt(i) = p_dot(i);
+      for (int i = 0; i < 4; ++i) dxdt(3 + i) = q_dot(i);
     }
     /// @brief Renormalises the quaternion of x when |q|^2 drifted from 1 by more than
     /// `tolerance` [-]; returns true if x was changed.

@@ -377,9 +377,37 @@ class SwimmingModel {
     Matrix3<Scalar> R;
     typename attitude_policy::rates_type T;
     attitude_policy::rotation_and_rates(x, R, T);
-    kernel_kinetics<Lean>(nu, R, tau_a, dxdt);
-    // eta_dot = J(eta) nu, the positions from the pruned R nu (kernel_position_rates)
-    attitude_policy::kinematics(x, kernel_position_rates(nu, R), nu, T, dxdt);
+    velocity_vector nu_dot;
+    kernel_kinetics<Lean>(nu, R, tau_a, nu_dot);
+    // eta_dot = J(eta) nu, the positions from the pruned R nu (kernel_position_rates), into a
+    // local that holds the pose rows only
+    state_type pose_dot;
+    attitude_policy::kinematics(x, kernel_position_rates(nu, R), nu, T, pose_dot);
+    kernel_store(pose_dot, nu_dot, dxdt, std::make_integer_sequence<int, state_size>{});
+  }
+
+  // dxdt = [pose rates, velocity rates], written once, element by element in index order. The
+  // stepper's stage sums read dxdt in packets of two from element 0; written in one run like
+  // this the compiler pairs the stores the same way, and each packet load is forwarded from one
+  // packet store. Written block by block, the velocity block (at an odd offset in every model
+  // but the six-DOF Euler one) was stored in packets that straddle the stepper's loads, and a
+  // load that spans two stores waits for both to reach the cache (a store-forwarding stall) on
+  // every stage: the quaternion rk4 step took 1.6x the hand-written one with the same
+  // instruction count.
+  template <int... E>
+  [[gnu::always_inline]] static inline void kernel_store(const state_type& pose_dot,
+                                                         const velocity_vector& nu_dot,
+                                                         state_type& dxdt,
+                                                         std::integer_sequence<int, E...>) {
+    ((dxdt(E) = kernel_rate<E>(pose_dot, nu_dot)), ...);
+  }
+  template <int E>
+  [[gnu::always_inline]] static inline Scalar kernel_rate(const state_type& pose_dot,
+                                                          const velocity_vector& nu_dot) {
+    if constexpr (E < pose_size)
+      return pose_dot(E);
+    else
+      return nu_dot(E - pose_size);
   }
 
   // The out-of-line derivative: the full kernel where the kernel is allowed and taken but not
@@ -587,7 +615,7 @@ class SwimmingModel {
   [[gnu::always_inline]] inline void kernel_kinetics(const Vector6<Scalar>& nu,
                                                      const Matrix3<Scalar>& R,
                                                      const velocity_vector& tau_a,
-                                                     state_type& dxdt) const {
+                                                     velocity_vector& nu_dot) const {
     const Scalar* n = nu.data();  // the active velocities (the held ones are never read)
     Scalar a[6];
     for (int i = 0; i < velocity_size; ++i) a[idx(i)] = mass_diag_[idx(i)] * n[idx(i)];
@@ -595,7 +623,7 @@ class SwimmingModel {
     kernel_rows<Lean>(n, a, nu, tau_a, rhs, std::make_integer_sequence<int, velocity_size>{});
     if (!Lean && has_restoring_)
       kernel_restoring(R, rhs, std::make_integer_sequence<int, velocity_size>{});
-    for (int i = 0; i < velocity_size; ++i) dxdt(pose_size + i) = minv_diag_[i] * rhs(i);
+    for (int i = 0; i < velocity_size; ++i) nu_dot(i) = minv_diag_[i] * rhs(i);
   }
 
   // rhs -= g(eta) on the active rows, inlined (a call here would make the compiler save the
