@@ -115,14 +115,17 @@ def targets_table(times, pairs, counts_date):
     if missing:
         raise Incomplete(", ".join(dict.fromkeys(missing)))
     worst = max(p99)
+    tick_met = [t for (_, t), v in zip(six, p99) if v <= TICK_P99_TARGET_NS]
+    tick_missed = [t for (_, t), v in zip(six, p99) if v > TICK_P99_TARGET_NS]
+    tick_status = ("**met**" if not tick_missed else "**missed**" if not tick_met else
+                   f"**missed** for {', '.join(tick_missed)}; met for {', '.join(tick_met)}")
     rows.append(["six-DOF real-time tick (`RealtimeLoop`, rk4, feedback controller), p99",
                  ", ".join(f"{t} {tick_ns(v)}" for (_, t), v in zip(six, p99)) +
                  " (p50 " + ", ".join(tick_ns(v) for v in p50) + ")",
                  "hand-written controller + rk4 step: counted, not timed",
                  ", ".join(f"{r:.2f}x" for r in tick_ir) + " in instructions",
                  f"< 1 us: {'met' if worst < TICK_P99_LIMIT_NS else '**missed**'}; "
-                 f"<= {TICK_P99_TARGET_NS:.0f} ns (#16): "
-                 f"{'**met**' if worst <= TICK_P99_TARGET_NS else '**missed**'}"])
+                 f"<= {TICK_P99_TARGET_NS:.0f} ns (#16): {tick_status}"])
     rows.append(["closed-loop quaternion tick (ILOS, four autopilots, allocation, rk4), p99",
                  f"{tick_ns(c99)} (p50 {tick_ns(c50)}; with sensor noise p99 {tick_ns(noisy)})",
                  f"open-loop tick in the same run: p99 {tick_ns(open99)}",
