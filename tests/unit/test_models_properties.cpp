@@ -292,7 +292,9 @@ TEST_CASE_TEMPLATE("the derivative does not depend on the position (translation 
   const Model lean(kVehicle);
   REQUIRE(lean.uses_kernel());
   check_translation_invariant(lean, 0.0);
-  check_translation_invariant(Model(busy_diagonal_vehicle()), 0.0);
+  const Model full(busy_diagonal_vehicle());
+  REQUIRE(full.uses_kernel());  // the full kernel (out of line), not the general path
+  check_translation_invariant(full, 0.0);
   check_translation_invariant(Model(kVehicle, Current<double>{vc}), 0.0);
   check_translation_invariant(
       Model(busy_diagonal_vehicle(),

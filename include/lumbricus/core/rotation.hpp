@@ -108,7 +108,8 @@ template <class Scalar>
   R(2, 2) = 1 - 2 * (x * x + y * y);
   return R;
 }
-/// @brief rotation_quaternion of q = [qw qx qy qz] as a vector.
+/// @brief Rotation matrix (body -> global) of the unit quaternion q = [qw qx qy qz] as a vector
+/// (the four-scalar form above).
 template <class Scalar>
 [[gnu::always_inline]] inline Matrix3<Scalar> rotation_quaternion(const Vector4<Scalar>& q) {
   return rotation_quaternion<Scalar>(q(0), q(1), q(2), q(3));

@@ -145,10 +145,8 @@ class fused_dopri5
     const Value c1 = dt * q(35, 384), c3 = dt * q(500, 1113), c4 = dt * q(125, 192),
                 c5 = dt * q(-2187, 6784), c6 = dt * q(11, 84);
     state_type y;
-    // k2 is a local: neither the 5th-order solution, the error estimate nor the dense output
-    // takes it (b2 = e2 = 0), so where the system call is inlined the compiler may drop the rows
-    // of k2 that only feed rows of the later stages that no derivative reads (for the paper's
-    // robot: the positions, and with them one sincos per step).
+    // k2 is a local, not a member: neither the 5th-order solution, the error estimate nor the
+    // dense output takes it (b2 = e2 = 0), so the stepper need not keep it.
     deriv_type k2;
     for (int e = 0; e < n; ++e) y(e) = in(e) + a21 * k1(e);
     fused_detail::call_system(system, y, k2, t + dt * q(1, 5));

@@ -147,7 +147,7 @@ struct EulerAttitude {
       return eta;
     }
     /// @brief The Euler angles [phi theta psi] [rad] of x (the held ones 0).
-    /// Inlined: an out-of-line call here, on every stage, returned the angles through memory.
+    // Inlined: an out-of-line call here, on every stage, returned the angles through memory.
     template <class State>
     [[gnu::always_inline]] static inline Vector3<Scalar> angles(const State& x) {
       Vector3<Scalar> a = Vector3<Scalar>::Zero();
@@ -396,7 +396,9 @@ concept attitude_policy_of = requires(State& x, const State& cx, const Vector6<S
 ///   [m, rad] (ZYX Euler angles);
 /// - `rotation(x)`: R (body -> NED); `rotation_and_rates(x, R, T)`: R and T together;
 /// - `kinematics(x, p_dot, nu, T, dxdt)`: the pose rates of eta_dot = J(eta) nu, given the NED
-///   velocity p_dot [m/s] and the body velocity nu [m/s, rad/s];
+///   velocity p_dot [m/s] and the body velocity nu [m/s, rad/s]: it must write every pose row
+///   of dxdt and nothing else, and must not read dxdt (the structured kernel hands it a scratch
+///   vector whose other rows are unset);
 /// - `normalize(x, tolerance)`: restore the representation's invariant, true if x changed;
 /// - `check(x, t)`: throw simulation_error if the attitude of x at time t [s] is unusable.
 ///

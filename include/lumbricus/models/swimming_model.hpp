@@ -323,10 +323,11 @@ class SwimmingModel {
  private:
   using velocity_vector = Eigen::Matrix<Scalar, velocity_size, 1>;
 
-  // The active rows of the thrusters' load, tau_a = B_a f [N, N m], as plain scalar loops in
-  // Eigen's order (column j added after column j - 1: the same sums as B_a_ * f). Inlined:
-  // Eigen's product was an out-of-line call on every stage of the six-DOF, planar and
-  // vertical steps, its result returned through memory.
+  // The active rows of the thrusters' load, tau_a = B_a f [N, N m], as plain scalar loops,
+  // column j added after column j - 1 (the order of Eigen's vectorised product; where Eigen
+  // sums a row pairwise the two differ by round-off). Inlined: Eigen's product was an
+  // out-of-line call on every stage of the six-DOF, planar and vertical steps, its result
+  // returned through memory.
   [[gnu::always_inline]] inline velocity_vector active_load(const force_type& f) const {
     velocity_vector tau_a;
     for (int i = 0; i < velocity_size; ++i) {
