@@ -83,6 +83,16 @@ def rk4_at(factors):
     return fn
 
 
+def ticks_at(p99):
+    """Sets the p99 of each six-DOF realtime_loop benchmark named in p99 [ns]."""
+    def fn(data):
+        for b in data["benchmarks"]:
+            for model, v in p99.items():
+                if b["name"].startswith(f"realtime_loop/{model}/") and "p99_ns" in b:
+                    b["p99_ns"] = v
+    return fn
+
+
 def drop_euler_loop(data):
     data["benchmarks"] = [b for b in data["benchmarks"]
                           if not b["name"].startswith("realtime_loop/SixDofEuler/")]
@@ -158,6 +168,22 @@ def main():
                                 f"{out_w}{out}")
             else:
                 print(f"ok: rk4 at {factors or 'the hand-written times'}: {want}")
+        # The tick verdict follows the p99 per model: both under 200 ns met, one above missed by
+        # name.
+        for p99, want in (({"SixDofEuler": 190.0, "SixDofQuaternion": 150.0},
+                           "<= 200 ns (#16): **met** |"),
+                          ({"SixDofEuler": 210.0, "SixDofQuaternion": 150.0},
+                           "<= 200 ns (#16): **missed** for Euler; met for quaternion |")):
+            root = fresh(tmp)
+            edit_json(root, "docs/performance-data/benchmarks.json", ticks_at(p99))
+            rc_w, out_w = run("--write", root)
+            rc, out = run("--check", root)
+            text = (root / "README.md").read_text()
+            if rc_w != 0 or rc != 0 or want not in text:
+                failures.append(f"ticks at {p99}: write {rc_w}, check {rc}, '{want}' not in the "
+                                f"README's targets table:\n{out_w}{out}")
+            else:
+                print(f"ok: ticks at {p99}: {want}")
         # --write repairs an edited block, and the repaired copy passes the check.
         root = fresh(tmp)
         edit_text(root, "README.md", bump_first_time("| rk4 step, library"))
