@@ -323,6 +323,25 @@ TEST_CASE("the kernel is taken only where the structure allows it") {
   CHECK(Heave<>(offset).uses_kernel());
 }
 
+TEST_CASE("the lean kernel is taken for direct damping without restoring only") {
+  // The preset: direct damping only, W = B and r_g = r_b: the lean kernel (inlined).
+  CHECK(SixDof<>(kVehicle).uses_lean_kernel());
+  CHECK(SixDof<double, QuaternionAttitude>(kVehicle).uses_lean_kernel());
+  CHECK(SurgeYaw<>(kVehicle).uses_lean_kernel());
+  CHECK(Surge<>(direct_only_vehicle()).uses_lean_kernel());
+  // A restoring term, or lift-type and cross damping: the full kernel, out of line.
+  const SixDof<> busy(busy_diagonal_vehicle()), restoring(direct_restoring_vehicle());
+  CHECK(busy.uses_kernel());
+  CHECK_FALSE(busy.uses_lean_kernel());
+  CHECK(restoring.uses_kernel());
+  CHECK_FALSE(restoring.uses_lean_kernel());
+  // A current: the general path, and the lean kernel again without it.
+  SurgeYaw<> m(kVehicle, Current<double>{Vector3<double>(0.2, 0.0, 0.0)});
+  CHECK_FALSE(m.uses_lean_kernel());
+  m.set_current(Current<double>{});
+  CHECK(m.uses_lean_kernel());
+}
+
 TEST_CASE("a quaternion state from a position, a quaternion and a velocity") {
   using Q = SixDof<double, QuaternionAttitude>;
   Vector6<double> eta, nu;

@@ -298,6 +298,11 @@ class SwimmingModel {
   /// robot) the kernel is inlined into the stepper; otherwise it is one out-of-line call, as
   /// the general path is. Changes with set_current().
   [[nodiscard]] bool uses_kernel() const { return kernel_; }
+  /// @brief Whether derivative() takes the lean kernel, the one inlined into the stepper:
+  /// uses_kernel(), the damping of the active rows holds only the direct terms, and the
+  /// restoring term is zero for every attitude (W = B, r_g W = r_b B; the paper's robot).
+  /// Changes with set_current().
+  [[nodiscard]] bool uses_lean_kernel() const { return kernel_lean_; }
   /// @brief The state derivative without a time: for a model whose current does not vary in
   /// time (none, or constant). @throws simulation_error if the current varies in time.
   void derivative(const state_type& x, const force_type& f, state_type& dxdt) const {
