@@ -151,39 +151,30 @@ def main():
                                 f"in:\n{out}")
             else:
                 print(f"ok: {what}: exit {rc}")
-        # The target column follows the times: every rk4 step at the hand-written time is met;
-        # one 6 % slower is missed by name.
-        for factors, want in (({}, "<= 1.05x in time (#16): **met** |"),
-                              ({"Planar": 1.06}, "<= 1.05x in time (#16): **missed** for "
-                               "Planar; met for Surge, Heave, SurgeYaw, Vertical, SixDof Euler, "
-                               "SixDof quat. |")):
+        # The target column follows the stored results: every rk4 step at the hand-written time
+        # is met, one 6 % slower is missed by name; the tick verdict follows the p99 per model.
+        verdicts = [
+            ("rk4 at the hand-written times", rk4_at({}), "<= 1.05x in time (#16): **met** |"),
+            ("rk4 of Planar 6 % slower", rk4_at({"Planar": 1.06}),
+             "<= 1.05x in time (#16): **missed** for Planar; met for Surge, Heave, SurgeYaw, "
+             "Vertical, SixDof Euler, SixDof quat. |"),
+            ("both ticks under 200 ns", ticks_at({"SixDofEuler": 190.0, "SixDofQuaternion": 150.0}),
+             "<= 200 ns (#16): **met** |"),
+            ("the Euler tick at 210 ns", ticks_at({"SixDofEuler": 210.0,
+                                                  "SixDofQuaternion": 150.0}),
+             "<= 200 ns (#16): **missed** for Euler; met for quaternion |"),
+        ]
+        for what, edit, want in verdicts:
             root = fresh(tmp)
-            edit_json(root, "docs/performance-data/benchmarks.json", rk4_at(factors))
+            edit_json(root, "docs/performance-data/benchmarks.json", edit)
             rc_w, out_w = run("--write", root)
             rc, out = run("--check", root)
             text = (root / "README.md").read_text()
             if rc_w != 0 or rc != 0 or want not in text:
-                failures.append(f"rk4 at {factors or 'the hand-written times'}: write {rc_w}, "
-                                f"check {rc}, '{want}' not in the README's targets table:\n"
-                                f"{out_w}{out}")
+                failures.append(f"{what}: write {rc_w}, check {rc}, '{want}' not in the README's "
+                                f"targets table:\n{out_w}{out}")
             else:
-                print(f"ok: rk4 at {factors or 'the hand-written times'}: {want}")
-        # The tick verdict follows the p99 per model: both under 200 ns met, one above missed by
-        # name.
-        for p99, want in (({"SixDofEuler": 190.0, "SixDofQuaternion": 150.0},
-                           "<= 200 ns (#16): **met** |"),
-                          ({"SixDofEuler": 210.0, "SixDofQuaternion": 150.0},
-                           "<= 200 ns (#16): **missed** for Euler; met for quaternion |")):
-            root = fresh(tmp)
-            edit_json(root, "docs/performance-data/benchmarks.json", ticks_at(p99))
-            rc_w, out_w = run("--write", root)
-            rc, out = run("--check", root)
-            text = (root / "README.md").read_text()
-            if rc_w != 0 or rc != 0 or want not in text:
-                failures.append(f"ticks at {p99}: write {rc_w}, check {rc}, '{want}' not in the "
-                                f"README's targets table:\n{out_w}{out}")
-            else:
-                print(f"ok: ticks at {p99}: {want}")
+                print(f"ok: {what}: {want}")
         # --write repairs an edited block, and the repaired copy passes the check.
         root = fresh(tmp)
         edit_text(root, "README.md", bump_first_time("| rk4 step, library"))

@@ -396,10 +396,10 @@ class SwimmingModel {
   // stepper's stage sums read dxdt in packets of two from element 0; written in one run like
   // this the compiler pairs the stores the same way, and each packet load is forwarded from one
   // packet store. Written block by block, the velocity block (at an odd offset in every model
-  // but the six-DOF Euler one) was stored in packets that straddle the stepper's loads, and a
-  // load that spans two stores waits for both to reach the cache (a store-forwarding stall) on
-  // every stage: the quaternion rk4 step took 1.6x the hand-written one with the same
-  // instruction count.
+  // but the six-DOF Euler one) could be stored in packets that straddle the stepper's loads; a
+  // load that spans two stores waits for both to reach the cache (a store-forwarding stall).
+  // The quaternion rk4 step had 22 of them and took 1.6x the hand-written one with the same
+  // instruction count (docs/performance.md).
   template <int... E>
   [[gnu::always_inline]] static inline void kernel_store(const state_type& pose_dot,
                                                          const velocity_vector& nu_dot,
