@@ -290,10 +290,11 @@ TEST_CASE_TEMPLATE("the derivative does not depend on the position (translation 
   for (int k = 0; k < 3; ++k)
     if (Model::attitude_policy::holds_position(k)) vc(k) = 0.2 + 0.1 * k;
   const Model lean(kVehicle);
-  REQUIRE(lean.uses_kernel());
+  REQUIRE(lean.uses_lean_kernel());
   check_translation_invariant(lean, 0.0);
   const Model full(busy_diagonal_vehicle());
   REQUIRE(full.uses_kernel());  // the full kernel (out of line), not the general path
+  REQUIRE_FALSE(full.uses_lean_kernel());
   check_translation_invariant(full, 0.0);
   check_translation_invariant(Model(kVehicle, Current<double>{vc}), 0.0);
   check_translation_invariant(
