@@ -355,11 +355,19 @@ template <class Model>
       if (constant) {
         const int k = Model::dofs::index[static_cast<std::size_t>(i)];
         if (!why.empty()) why += "; ";
-        why += std::string("DOF ") + detail::velocity_name(k) + ": a net load (" +
-               detail::load_name(k) + " row, " + detail::velocity_name(k) +
-               "_dot = " + detail::fmt(F0(i)) +
-               ") that no damping or coupling opposes, at any velocity: it accelerates without "
-               "bound";
+        // Appended piece by piece: GCC 12's -Warray-bounds misfires on a chain of temporary
+        // strings here, depending on what else the translation unit inlines.
+        why += "DOF ";
+        why += detail::velocity_name(k);
+        why += ": a net load (";
+        why += detail::load_name(k);
+        why += " row, ";
+        why += detail::velocity_name(k);
+        why += "_dot = ";
+        why += detail::fmt(F0(i));
+        why +=
+            ") that no damping or coupling opposes, at any velocity: it accelerates without "
+            "bound";
       }
     }
     if (!why.empty()) return finish_failure(TrimStatus::no_steady_state, "no steady state: " + why);

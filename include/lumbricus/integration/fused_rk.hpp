@@ -6,6 +6,12 @@
 /// (simulate(), RealtimeLoop, odeint's integrate functions) takes it; the library's
 /// `steppers::rk4` and `steppers::euler` are this stepper.
 ///
+/// The step is inlined into its caller (always_inline), so that the caller's loop holds the
+/// whole step: the compiler can then test the model's kernel choice once per loop rather than
+/// once per stage, and keep the stages in registers. Left to its inliner, GCC kept the step out
+/// of line in a translation unit with many models (the benchmark suite), and the Planar and
+/// Vertical rk4 steps took 1.35x the hand-written ones instead of 1.05x (docs/performance.md).
+///
 /// Results are those of odeint's `runge_kutta4` / `euler` bit for bit (for finite states): the
 /// coefficients are the same rationals rounded the same way (Value(num) / Value(den)), each
 /// stage sum runs in the same order, and odeint's zero entries add exact zeros.
@@ -102,29 +108,33 @@ class fused_explicit_rk {
 
   /// @brief One step of dt [s] from (t, x), in place.
   template <class System>
-  void do_step(System system, state_type& x, time_type t, time_type dt) {
+  [[gnu::always_inline]] inline void do_step(System system, state_type& x, time_type t,
+                                             time_type dt) {
     deriv_type k[Tableau::stages];
     fused_detail::call_system(system, x, k[0], t);
     steps(system, x, t, x, dt, k, std::make_integer_sequence<int, Tableau::stages>{});
   }
   /// @brief One step of dt [s] from (t, x) with the derivative dxdt at (t, x) given, in place.
   template <class System>
-  void do_step(System system, state_type& x, const deriv_type& dxdt, time_type t, time_type dt) {
+  [[gnu::always_inline]] inline void do_step(System system, state_type& x, const deriv_type& dxdt,
+                                             time_type t, time_type dt) {
     deriv_type k[Tableau::stages];
     k[0] = dxdt;
     steps(system, x, t, x, dt, k, std::make_integer_sequence<int, Tableau::stages>{});
   }
   /// @brief One step of dt [s] from (t, in) into out.
   template <class System>
-  void do_step(System system, const state_type& in, time_type t, state_type& out, time_type dt) {
+  [[gnu::always_inline]] inline void do_step(System system, const state_type& in, time_type t,
+                                             state_type& out, time_type dt) {
     deriv_type k[Tableau::stages];
     fused_detail::call_system(system, in, k[0], t);
     steps(system, in, t, out, dt, k, std::make_integer_sequence<int, Tableau::stages>{});
   }
   /// @brief One step of dt [s] from (t, in) with its derivative dxdt given, into out.
   template <class System>
-  void do_step(System system, const state_type& in, const deriv_type& dxdt, time_type t,
-               state_type& out, time_type dt) {
+  [[gnu::always_inline]] inline void do_step(System system, const state_type& in,
+                                             const deriv_type& dxdt, time_type t, state_type& out,
+                                             time_type dt) {
     deriv_type k[Tableau::stages];
     k[0] = dxdt;
     steps(system, in, t, out, dt, k, std::make_integer_sequence<int, Tableau::stages>{});
@@ -140,8 +150,9 @@ class fused_explicit_rk {
 
   // y = in + sum_j (a[I][j] dt) k[j] over the non-zero entries, in j order.
   template <int I, int... J>
-  static void stage_sum(const state_type& in, const deriv_type* k, const time_type& dt,
-                        state_type& y, std::integer_sequence<int, J...>) {
+  [[gnu::always_inline]] static inline void stage_sum(const state_type& in, const deriv_type* k,
+                                                      const time_type& dt, state_type& y,
+                                                      std::integer_sequence<int, J...>) {
     const Value c[] = {Value(0),
                        (Tableau::a[I][J].num != 0 ? coef(Tableau::a[I][J]) * dt : Value(0))...};
     for (int e = 0; e < n; ++e) {
@@ -152,8 +163,9 @@ class fused_explicit_rk {
   }
   // out = in + sum_j (b[j] dt) k[j].
   template <int... J>
-  static void final_sum(const state_type& in, const deriv_type* k, const time_type& dt,
-                        state_type& out, std::integer_sequence<int, J...>) {
+  [[gnu::always_inline]] static inline void final_sum(const state_type& in, const deriv_type* k,
+                                                      const time_type& dt, state_type& out,
+                                                      std::integer_sequence<int, J...>) {
     const Value c[] = {(Tableau::b[J].num != 0 ? coef(Tableau::b[J]) * dt : Value(0))...};
     for (int e = 0; e < n; ++e) {
       Value s = in(e);
@@ -162,8 +174,9 @@ class fused_explicit_rk {
     }
   }
   template <int I, class System>
-  static void stage(System& system, const state_type& in, const time_type& t, const time_type& dt,
-                    deriv_type* k) {
+  [[gnu::always_inline]] static inline void stage(System& system, const state_type& in,
+                                                  const time_type& t, const time_type& dt,
+                                                  deriv_type* k) {
     if constexpr (I > 0) {
       state_type y;
       stage_sum<I>(in, k, dt, y, std::make_integer_sequence<int, I>{});
@@ -171,8 +184,10 @@ class fused_explicit_rk {
     }
   }
   template <class System, int... I>
-  static void steps(System& system, const state_type& in, const time_type& t, state_type& out,
-                    const time_type& dt, deriv_type* k, std::integer_sequence<int, I...>) {
+  [[gnu::always_inline]] static inline void steps(System& system, const state_type& in,
+                                                  const time_type& t, state_type& out,
+                                                  const time_type& dt, deriv_type* k,
+                                                  std::integer_sequence<int, I...>) {
     (stage<I>(system, in, t, dt, k), ...);
     final_sum(in, k, dt, out, std::make_integer_sequence<int, Tableau::stages>{});
   }

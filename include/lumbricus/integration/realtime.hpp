@@ -382,22 +382,8 @@ class RealtimeLoop {
                                                           load_ref());
     ++tick_;
     const scalar_type t_next = t0_ + scalar_type(static_cast<double>(tick_) * options_.tick);
-    const double T = options_.sample_period;
-    if (T > 0.0) {
-      // Sample instants within [t_, t_next): step to each, call the controller there. An
-      // instant within 1e-9 of a tick of the tick's end belongs to the next tick.
-      const double tol = 1e-9 * options_.tick;
-      for (;;) {
-        const scalar_type ts = t0_ + scalar_type(static_cast<double>(sample_) * T);
-        if (!(detail::value_of(ts) < detail::value_of(t_next) - tol)) break;
-        if (detail::value_of(ts) > detail::value_of(t_) + tol) {
-          stepper_.do_step(std::ref(sys), x_, t_, scalar_type(ts - t_));
-          t_ = ts;
-          Model::normalize(x_, options_.normalize_tolerance);
-        }
-        held_ = controller(t_, static_cast<const state_type&>(x_));
-        ++sample_;
-      }
+    if (options_.sample_period > 0.0) {
+      sample_within(controller, sys, t_next);
     } else {
       held_ = controller(t_, static_cast<const state_type&>(x_));
     }
@@ -412,6 +398,28 @@ class RealtimeLoop {
           static_cast<const force_type&>(held_));
     } else {
       obs(static_cast<const state_type&>(x_), static_cast<const scalar_type&>(t_));
+    }
+  }
+
+  // The sample instants within [t_, t_next): step to each, call the controller there. An
+  // instant within 1e-9 of a tick of the tick's end belongs to the next tick. Out of line: the
+  // fused steppers inline their whole step into the caller, and a second copy of it in the
+  // tick slowed the plain tick (quaternion p99 162 -> 190 ns).
+  template <class Controller, class Sys>
+  [[gnu::noinline]] void sample_within(Controller& controller, Sys& sys,
+                                       const scalar_type& t_next) {
+    const double T = options_.sample_period;
+    const double tol = 1e-9 * options_.tick;
+    for (;;) {
+      const scalar_type ts = t0_ + scalar_type(static_cast<double>(sample_) * T);
+      if (!(detail::value_of(ts) < detail::value_of(t_next) - tol)) break;
+      if (detail::value_of(ts) > detail::value_of(t_) + tol) {
+        stepper_.do_step(std::ref(sys), x_, t_, scalar_type(ts - t_));
+        t_ = ts;
+        Model::normalize(x_, options_.normalize_tolerance);
+      }
+      held_ = controller(t_, static_cast<const state_type&>(x_));
+      ++sample_;
     }
   }
 
