@@ -518,6 +518,128 @@ TEST_CASE(
   check_fused_dopri5_equals_odeint<SixDof<float>>();
 }
 
+TEST_CASE(
+    "the controlled fused dopri5 takes odeint's controlled_runge_kutta's trials bit for bit, in "
+    "its three try_step forms, with max_dt, reset and initialize") {
+  using Model = Planar<>;
+  using X = Model::state_type;
+  namespace ode = boost::numeric::odeint;
+  const Model m(kVehicle);
+  const X x0 = fused_test_state<Model>();
+  auto sys = make_system(m, Model::force_type(10.0, -5.0, 1.0, 0.5));
+  static_assert(std::is_same_v<steppers::controlled_dopri5<Model>,
+                               steppers::fused_controlled_dopri5<X, double>>);
+  static_assert(std::is_base_of_v<ode::explicit_controlled_stepper_fsal_tag,
+                                  steppers::controlled_dopri5<Model>::stepper_category>);
+  // The odeint reference: controlled_runge_kutta of runge_kutta_dopri5, default checker and
+  // adjuster (odeint's make_controlled), with and without max_dt.
+  auto ref = ode::make_controlled(1e-10, 1e-9, steppers::odeint_dopri5<Model>());
+  auto lib = ode::make_controlled(1e-10, 1e-9, steppers::dopri5<Model>());
+  static_assert(std::is_same_v<decltype(lib), steppers::controlled_dopri5<Model>>);
+  // Form 1, try_step(sys, x, t, dt), from a first trial of 1 s (rejected several times).
+  X xl = x0, xr = x0;
+  double tl = 0.0, tr = 0.0, hl = 1.0, hr = 1.0;
+  int rejected = 0, accepted = 0;
+  while (accepted < 300) {
+    const auto a = lib.try_step(std::ref(sys), xl, tl, hl);
+    const auto b = ref.try_step(std::ref(sys), xr, tr, hr);
+    REQUIRE(a == b);
+    CHECK(hl == hr);
+    CHECK(tl == tr);
+    CHECK((xl - xr).cwiseAbs().maxCoeff() == 0.0);
+    (a == ode::success ? accepted : rejected) += 1;
+  }
+  CHECK(rejected >= 3);  // the 1 s trial was cut back: the decrease path ran
+  CHECK(lib.is_initialized());
+  // reset(): the next form-1 trial from another state evaluates its derivative (without the
+  // reset it would reuse the kept one of xl).
+  lib.reset();
+  ref.reset();
+  CHECK_FALSE(lib.is_initialized());
+  {
+    X a = x0, b = x0;
+    double ta = tl, tb = tr, ha = 1e-3, hb = 1e-3;
+    REQUIRE(lib.try_step(std::ref(sys), a, ta, ha) == ref.try_step(std::ref(sys), b, tb, hb));
+    CHECK((a - b).cwiseAbs().maxCoeff() == 0.0);
+    CHECK(ha == hb);
+    lib.reset();
+    ref.reset();
+  }
+  // Form 3, try_step(sys, x, dxdt, t, dt): x and dxdt advance together on success.
+  X dl, dr;
+  sys(xl, dl, tl);
+  dr = dl;
+  for (int i = 0; i < 50; ++i) {
+    const auto a = lib.try_step(std::ref(sys), xl, dl, tl, hl);
+    const auto b = ref.try_step(std::ref(sys), xr, dr, tr, hr);
+    REQUIRE(a == b);
+    CHECK(hl == hr);
+    CHECK(tl == tr);
+    CHECK((xl - xr).cwiseAbs().maxCoeff() == 0.0);
+    CHECK((dl - dr).cwiseAbs().maxCoeff() == 0.0);
+  }
+  X d_check;
+  sys(xl, d_check, tl);
+  CHECK((dl - d_check).cwiseAbs().maxCoeff() == 0.0);  // FSAL: the kept derivative is f(x)
+  // Form 4, out of place, a rejected then an accepted trial: the same dt, t, out and dxdt_out
+  // as odeint's (a rejected trial leaves t alone; out holds its result, not to be taken).
+  {
+    X ol, dol, orr, dor;
+    double t4l = tl, t4r = tr, h4l = 5.0, h4r = 5.0;
+    REQUIRE(lib.try_step(std::ref(sys), xl, dl, t4l, ol, dol, h4l) == ode::fail);
+    REQUIRE(ref.try_step(std::ref(sys), xr, dr, t4r, orr, dor, h4r) == ode::fail);
+    CHECK(t4l == tl);
+    CHECK(h4l == h4r);
+    CHECK(h4l >= 1.0);  // shrunk by at most 5x
+    CHECK(h4l < 5.0);
+    h4l = h4r = 1e-3;
+    REQUIRE(lib.try_step(std::ref(sys), xl, dl, t4l, ol, dol, h4l) == ode::success);
+    REQUIRE(ref.try_step(std::ref(sys), xr, dr, t4r, orr, dor, h4r) == ode::success);
+    CHECK(t4l == t4r);
+    CHECK(h4l == h4r);
+    CHECK((ol - orr).cwiseAbs().maxCoeff() == 0.0);
+    CHECK((dol - dor).cwiseAbs().maxCoeff() == 0.0);
+  }
+  // initialize(dxdt) keeps a given derivative: the next form-1 trial uses it (a perturbed one
+  // here, so that a controller that ignored it would differ).
+  auto lib2 = ode::make_controlled(1e-10, 1e-9, steppers::dopri5<Model>());
+  auto ref2 = ode::make_controlled(1e-10, 1e-9, steppers::odeint_dopri5<Model>());
+  X d0;
+  sys(x0, d0, 0.0);
+  d0 *= 1.5;
+  lib2.initialize(d0);
+  ref2.initialize(d0);
+  CHECK(lib2.is_initialized());
+  X a2 = x0, b2 = x0, c2 = x0;
+  double ta2 = 0.0, tb2 = 0.0, ha2 = 1e-3, hb2 = 1e-3;
+  CHECK(lib2.try_step(std::ref(sys), a2, ta2, ha2) == ref2.try_step(std::ref(sys), b2, tb2, hb2));
+  CHECK((a2 - b2).cwiseAbs().maxCoeff() == 0.0);
+  CHECK(ha2 == hb2);
+  auto lib3 = ode::make_controlled(1e-10, 1e-9, steppers::dopri5<Model>());
+  double tc2 = 0.0, hc2 = 1e-3;
+  lib3.try_step(std::ref(sys), c2, tc2, hc2);  // its own derivative
+  CHECK((a2 - c2).cwiseAbs().maxCoeff() > 0.0);
+  // max_dt: a trial above it fails at once with dt = max_dt; every step stays within it.
+  auto lm = ode::make_controlled(1e-10, 1e-9, 0.01, steppers::dopri5<Model>());
+  auto rm = ode::make_controlled(1e-10, 1e-9, 0.01, steppers::odeint_dopri5<Model>());
+  CHECK(lm.max_dt() == 0.01);
+  X xm = x0, xn = x0;
+  double tm = 0.0, tn = 0.0, hm = 0.5, hn = 0.5;
+  CHECK(lm.try_step(std::ref(sys), xm, tm, hm) == ode::fail);
+  CHECK(hm == 0.01);
+  CHECK(tm == 0.0);
+  rm.try_step(std::ref(sys), xn, tn, hn);
+  for (int i = 0; i < 200; ++i) {
+    const double before = tm;
+    const auto a = lm.try_step(std::ref(sys), xm, tm, hm);
+    REQUIRE(a == rm.try_step(std::ref(sys), xn, tn, hn));
+    CHECK(tm - before <= 0.01 * (1.0 + 1e-12));  // (t + dt) - t: round-off of t
+    CHECK(hm <= 0.01);
+  }
+  CHECK(tm == tn);
+  CHECK((xm - xn).cwiseAbs().maxCoeff() == 0.0);
+}
+
 namespace {
 // A fused embedded pair (cash-karp54, fehlberg78) against odeint's own: the error step in
 // place and out of place, and a controlled run through simulate(), bit for bit.

@@ -343,6 +343,95 @@ TEST_CASE("the lean kernel is taken for direct damping without restoring only") 
   CHECK(m.uses_lean_kernel());
 }
 
+// Whether a system type declares fast_path() (a swimming model, a force_type input, no load).
+template <class S>
+concept HasFastPath = requires(const S& s) {
+  s.fast_path();
+};
+
+TEST_CASE(
+    "a system has a fast path exactly when its model takes the lean kernel, and a controlled "
+    "dopri5 takes odeint's trials bit for bit on either path") {
+  namespace ode = boost::numeric::odeint;
+  const Vector4<double> F(10.0, -5.0, 1.0, 0.5);
+  const Planar<> lean(kVehicle), restoring(direct_restoring_vehicle()),
+      busy(busy_diagonal_vehicle());
+  const Planar<> current(kVehicle, Current<double>{Vector3<double>(0.2, 0.1, 0.0)});
+  const auto sys = make_system(lean, F);
+  REQUIRE(sys.has_fast_path());
+  CHECK_FALSE(make_system(restoring, F).has_fast_path());
+  CHECK_FALSE(make_system(busy, F).has_fast_path());
+  CHECK_FALSE(make_system(current, F).has_fast_path());
+  CHECK_FALSE(make_system(lean, F, Vector6<double>::Zero()).has_fast_path());  // a load
+  // A callable returning a run-time sized force vector keeps the checked path.
+  CHECK_FALSE(make_system(lean, [](double, const Planar<>::state_type&) {
+                Eigen::VectorXd f(4);
+                f << 10.0, -5.0, 1.0, 0.5;
+                return f;
+              }).has_fast_path());
+  const Planar<float> lean_float(kVehicle.cast<float>());
+  CHECK(make_system(lean_float, Vector4<float>(10, -5, 1, 0.5f)).has_fast_path());
+  // A feedback returning the force vector by value has it; one returning an Eigen expression
+  // (converted per call) and a time-varying current do not.
+  using X6 = Planar<>::state_type;
+  CHECK(make_system(lean, [&](double, const X6&) { return Vector4<double>(F); }).has_fast_path());
+  const auto expr = make_system(lean, [&](double, const X6&) { return F * 1.0; });
+  CHECK_FALSE(expr.has_fast_path());
+  const Planar<> varying(
+      kVehicle, Current<double>::uniform_acceleration(Vector3<double>(0.1, 0.0, 0.0),
+                                                      Vector3<double>(0.01, 0.0, 0.0), 0.0, 100.0));
+  CHECK_FALSE(make_system(varying, F).has_fast_path());
+  // An actuated model (thruster dynamics in the state) has no fast path at all, and its
+  // controlled dopri5 compiles and steps on the one path.
+  using Lagged = ActuatedModel<Surge<>, LaggedThrusters<double, 4>>;
+  const Lagged act(Surge<>(kVehicle),
+                   LaggedThrusters<double, 4>::uniform(FirstOrderLag<double>{0.1}));
+  const auto act_sys = make_system(act, F);
+  static_assert(!HasFastPath<std::remove_cvref_t<decltype(act_sys)>>);
+  static_assert(HasFastPath<std::remove_cvref_t<decltype(sys)>>);
+  CHECK_FALSE(act_sys.has_fast_path());
+  {
+    auto c = steppers::make_controlled<steppers::dopri5<Lagged>>(1e-9, 1e-9);
+    auto xa = Lagged::state_type::Zero().eval();
+    double ta = 0.0, ha = 1e-3;
+    for (int i = 0; i < 20; ++i) c.try_step(std::ref(act_sys), xa, ta, ha);
+    CHECK(ta > 0.0);
+    CHECK(xa.allFinite());
+  }
+  // The fast path is the same derivative, bit for bit, at a busy state.
+  Vector6<double> eta, nu;
+  eta << 0.1, -0.2, 0.3, 0.1, 0.2, 0.3;
+  nu << 0.5, 0.1, 0.05, 0.1, 0.05, 0.2;
+  const auto x = Planar<>::make_state(eta, nu);
+  Planar<>::state_type a, b;
+  sys(x, a, 0.0);
+  sys.fast_path()(x, b, 0.0);
+  CHECK((a - b).cwiseAbs().maxCoeff() == 0.0);
+  CHECK(a.cwiseAbs().maxCoeff() > 0.0);
+  // Controlled runs with and without the fast path against odeint's controlled_runge_kutta of
+  // runge_kutta_dopri5: the same trials (accepted and rejected), the same states.
+  const auto compare = [&](const Planar<>& m) {
+    const auto s = make_system(m, F);
+    auto lib = ode::make_controlled(1e-10, 1e-9, steppers::dopri5<Planar<>>());
+    auto ref = ode::make_controlled(1e-10, 1e-9, steppers::odeint_dopri5<Planar<>>());
+    auto xl = x, xr = x;
+    double tl = 0.0, tr = 0.0, hl = 0.5, hr = 0.5;
+    int trials = 0, rejected = 0;
+    while (tl < 3.0 && trials < 100000) {
+      const auto rl = lib.try_step(std::ref(s), xl, tl, hl);
+      REQUIRE(rl == ref.try_step(std::ref(s), xr, tr, hr));
+      rejected += rl == ode::fail;
+      ++trials;
+    }
+    CHECK(tl == tr);
+    CHECK(hl == hr);
+    CHECK((xl - xr).cwiseAbs().maxCoeff() == 0.0);
+    CHECK(rejected >= 1);  // the 0.5 s first trial was cut back
+  };
+  compare(lean);       // the fast path
+  compare(restoring);  // the checked path (the full kernel, out of line)
+}
+
 TEST_CASE("a quaternion state from a position, a quaternion and a velocity") {
   using Q = SixDof<double, QuaternionAttitude>;
   Vector6<double> eta, nu;

@@ -4,13 +4,18 @@
 /// and the error estimate as plain loops over the state, the system call inlined, no algebra
 /// dispatch. It is an odeint error stepper with the FSAL property (odeint's
 /// explicit_error_stepper_fsal_base gives it every do_step form), so odeint's
-/// controlled_runge_kutta and dense_output_runge_kutta wrap it unchanged: make_controlled and
-/// make_dense (integration/odeint.hpp) take it, and `steppers::dopri5` is this stepper.
+/// controlled_runge_kutta and dense_output_runge_kutta wrap it unchanged, and
+/// `steppers::dopri5` is this stepper. make_controlled and make_dense (integration/odeint.hpp)
+/// wrap it in fused_controlled_dopri5 below: odeint's controlled_runge_kutta written out with
+/// the whole trial inlined into the caller (the same steps, bit for bit).
 ///
 /// Results are those of odeint's `runge_kutta_dopri5` bit for bit (for finite states): the
 /// coefficients are the same rationals rounded the same way, every stage sum, the error
 /// estimate and the dense output run in odeint's order.
 
+#include <algorithm>
+#include <cmath>
+#include <concepts>
 #include <type_traits>
 
 #include <Eigen/Core>
@@ -21,6 +26,7 @@
 #include <boost/numeric/odeint/stepper/dense_output_runge_kutta.hpp>
 #include <boost/numeric/odeint/stepper/generation/make_controlled.hpp>
 #include <boost/numeric/odeint/stepper/generation/make_dense_output.hpp>
+#include <boost/numeric/odeint/util/detail/less_with_sign.hpp>
 #include <boost/numeric/odeint/util/resizer.hpp>
 #include <boost/numeric/odeint/util/unwrap_reference.hpp>
 
@@ -67,8 +73,9 @@ class fused_dopri5
   /// @brief One step of dt [s] from (t, in) with dxdt_in = f(t, in) into out, and dxdt_out =
   /// f(t + dt, out) (FSAL); in and out, dxdt_in and dxdt_out may be the same objects.
   template <class System, class StateIn, class DerivIn, class StateOut, class DerivOut>
-  void do_step_impl(System system, const StateIn& in, const DerivIn& dxdt_in, time_type t,
-                    StateOut& out, DerivOut& dxdt_out, time_type dt) {
+  [[gnu::always_inline]] inline void do_step_impl(System system, const StateIn& in,
+                                                  const DerivIn& dxdt_in, time_type t,
+                                                  StateOut& out, DerivOut& dxdt_out, time_type dt) {
     const deriv_type k1 = dxdt_in;
     stages(system, in, k1, t, out, dt);
     fused_detail::call_system(system, out, dxdt_out, t + dt);
@@ -77,8 +84,10 @@ class fused_dopri5
   /// @brief do_step_impl with the error estimate xerr (the difference of the 5th and 4th
   /// order solutions).
   template <class System, class StateIn, class DerivIn, class StateOut, class DerivOut, class Err>
-  void do_step_impl(System system, const StateIn& in, const DerivIn& dxdt_in, time_type t,
-                    StateOut& out, DerivOut& dxdt_out, time_type dt, Err& xerr) {
+  [[gnu::always_inline]] inline void do_step_impl(System system, const StateIn& in,
+                                                  const DerivIn& dxdt_in, time_type t,
+                                                  StateOut& out, DerivOut& dxdt_out, time_type dt,
+                                                  Err& xerr) {
     const deriv_type k1 = dxdt_in;
     stages(system, in, k1, t, out, dt);
     fused_detail::call_system(system, out, dxdt_out, t + dt);
@@ -133,8 +142,9 @@ class fused_dopri5
   // The six stages and the 5th-order solution into out (out may be in: read element-wise
   // before it is written).
   template <class System, class StateIn, class StateOut>
-  void stages(System& system, const StateIn& in, const deriv_type& k1, const time_type& t,
-              StateOut& out, const time_type& dt) {
+  [[gnu::always_inline]] inline void stages(System& system, const StateIn& in, const deriv_type& k1,
+                                            const time_type& t, StateOut& out,
+                                            const time_type& dt) {
     const Value a21 = dt * q(1, 5);
     const Value a31 = dt * q(3, 40), a32 = dt * q(9, 40);
     const Value a41 = dt * q(44, 45), a42 = dt * q(-56, 15), a43 = dt * q(32, 9);
@@ -168,22 +178,246 @@ class fused_dopri5
              k6_ = deriv_type::Zero();
 };
 
+/// @brief The controlled fused dopri5 (odeint's ControlledStepper concept, FSAL category):
+/// odeint's `controlled_runge_kutta` for an FSAL error stepper, written out with the trial step
+/// inlined into the caller, so that the caller's loop holds the whole trial (the six stages, the
+/// end derivative, the error norm and the step control) as it holds a fused rk4 step. It takes
+/// the same steps as `controlled_runge_kutta<runge_kutta_dopri5>` with odeint's default error
+/// checker and step adjuster, bit for bit for finite states: the error is
+/// max_i |err_i| / (eps_abs + eps_rel (a_x |x_i| + a_dxdt |dt| |dxdt_i|)), a rejected trial
+/// (error > 1) shrinks dt by max(0.9 err^(-1/3), 0.2), an accepted one with error < 0.5 grows
+/// it by 0.9 max(err, 5^-5)^(-1/5), and a max_dt (if not 0) bounds both; a trial longer than
+/// max_dt fails at once with dt = max_dt. Allocation-free. `make_controlled<dopri5<Model>>`
+/// and `make_dense<dopri5<Model>>` build on it. The try_step forms are odeint's (sys, x, t,
+/// dt), (sys, x, dxdt, t, dt) and (sys, in, dxdt_in, t, out, dxdt_out, dt) for the model's
+/// state_type (odeint's (sys, in, t, out, dt) form for an FSAL stepper does not compile in
+/// odeint 1.x and is not offered); it is constructed from the tolerances, not from odeint's
+/// error checker and step adjuster objects.
+/// @tparam State a fixed-size Eigen vector (the model's state_type)
+/// @tparam Value the scalar type; @tparam Deriv the derivative type; @tparam Time the time type
+template <class State, class Value = double, class Deriv = State, class Time = Value>
+class fused_controlled_dopri5 {
+ public:
+  /// @brief The error stepper.
+  using stepper_type = fused_dopri5<State, Value, Deriv, Time>;
+  /// @brief odeint: the state type.
+  using state_type = State;
+  /// @brief odeint: the scalar type.
+  using value_type = Value;
+  /// @brief odeint: the derivative type.
+  using deriv_type = Deriv;
+  /// @brief odeint: the time type.
+  using time_type = Time;
+  /// @brief odeint: the algebra type (of the error stepper).
+  using algebra_type = typename stepper_type::algebra_type;
+  /// @brief odeint: the operations type (of the error stepper).
+  using operations_type = typename stepper_type::operations_type;
+  /// @brief odeint: the resizer type (fixed-size states never resize).
+  using resizer_type = typename stepper_type::resizer_type;
+  /// @brief odeint: the state as the dense-output stepper holds it.
+  using wrapped_state_type = typename stepper_type::wrapped_state_type;
+  /// @brief odeint: the derivative as the dense-output stepper holds it.
+  using wrapped_deriv_type = typename stepper_type::wrapped_deriv_type;
+  /// @brief odeint: a controlled stepper with the FSAL property.
+  using stepper_category = boost::numeric::odeint::explicit_controlled_stepper_fsal_tag;
+
+  /// @brief From the tolerances: eps_abs (state units), eps_rel [-], the weights a_x and
+  /// a_dxdt [-] of the state and of the derivative times |dt| in the error's denominator
+  /// (odeint's defaults 1e-6, 1e-6, 1, 1), and the largest step max_dt [s] (0: none).
+  explicit fused_controlled_dopri5(Value eps_abs = Value(1e-6), Value eps_rel = Value(1e-6),
+                                   Value a_x = Value(1), Value a_dxdt = Value(1),
+                                   Time max_dt = Time(0), const stepper_type& stepper = {})
+      : stepper_(stepper),
+        eps_abs_(eps_abs),
+        eps_rel_(eps_rel),
+        a_x_(a_x),
+        a_dxdt_(a_dxdt),
+        max_dt_(max_dt) {}
+
+  /// @brief One trial of dt [s] from (t, x), in place: on success x, t advance and dt is the
+  /// next trial; on failure dt shrinks. The derivative at x is kept between calls (FSAL; the
+  /// first call, or the first after reset(), evaluates it).
+  template <class System>
+  [[gnu::always_inline]] inline boost::numeric::odeint::controlled_step_result try_step(
+      System system, state_type& x, time_type& t, time_type& dt) {
+    if (first_call_) initialize(system, x, t);
+    return try_step(system, x, dxdt_, t, dt);
+  }
+  /// @brief One trial of dt [s] from (t, x) with its derivative dxdt, both in place (advanced
+  /// on success).
+  template <class System>
+  [[gnu::always_inline]] inline boost::numeric::odeint::controlled_step_result try_step(
+      System system, state_type& x, deriv_type& dxdt, time_type& t, time_type& dt) {
+    const auto res = try_step(system, x, dxdt, t, xnew_, dxdtnew_, dt);
+    if (res == boost::numeric::odeint::success) {
+      x = xnew_;
+      dxdt = dxdtnew_;
+    }
+    return res;
+  }
+  /// @brief One trial of dt [s] from (t, in) with its derivative dxdt_in into out and
+  /// dxdt_out (the trial's result, to be used only on success; t advances on success).
+  template <class System>
+  [[gnu::always_inline]] inline boost::numeric::odeint::controlled_step_result try_step(
+      System system, const state_type& in, const deriv_type& dxdt_in, time_type& t, state_type& out,
+      deriv_type& dxdt_out, time_type& dt) {
+    using boost::numeric::odeint::fail;
+    using boost::numeric::odeint::success;
+    namespace od = boost::numeric::odeint::detail;
+    if (max_dt_ != Time(0) && !od::less_eq_with_sign(dt, max_dt_, dt)) {
+      dt = max_dt_;
+      return fail;
+    }
+    // A system with a fast path (a swimming model on its lean kernel) steps with it: the kernel
+    // test once per trial instead of once per stage, and no stage joins two paths. It doubles
+    // the trial's code; measured (docs/performance.md), that pays for states of up to six
+    // elements (every reduced model) and not for the six-DOF ones (Euler slower, quaternion
+    // unchanged), which keep the one path.
+    using U = typename boost::numeric::odeint::unwrap_reference<System>::type;
+    if constexpr (n <= 6 && requires(const U& u) {
+                    { u.has_fast_path() } -> std::convertible_to<bool>;
+                    u.fast_path();
+                  }) {
+      const U& u = system;
+      stepper_.reset();  // as odeint's do_step: the error stepper's own kept derivative is stale
+      if (u.has_fast_path()) {
+        stepper_.do_step_impl(u.fast_path(), in, dxdt_in, t, out, dxdt_out, dt, xerr_);
+      } else {
+        stepper_.do_step_impl(system, in, dxdt_in, t, out, dxdt_out, dt, xerr_);
+      }
+    } else {
+      stepper_.reset();
+      stepper_.do_step_impl(system, in, dxdt_in, t, out, dxdt_out, dt, xerr_);
+    }
+    const Value err = error(in, dxdt_in, dt);
+    using std::max;
+    using std::pow;
+    if (err > Value(1)) {
+      dt *= max(static_cast<Value>(Value(9) / Value(10) * pow(err, Value(-1) / Value(4 - 1))),
+                static_cast<Value>(Value(1) / Value(5)));
+      if (max_dt_ != Time(0)) dt = od::min_abs(dt, max_dt_);
+      return fail;
+    }
+    t += dt;
+    if (err < Value(0.5)) {
+      const Value e = max(static_cast<Value>(pow(Value(5), -Value(5))), err);
+      dt *= Value(9) / Value(10) * pow(e, Value(-1) / Value(5));
+      if (max_dt_ != Time(0)) dt = od::min_abs(dt, max_dt_);
+    }
+    return success;
+  }
+
+  /// @brief Forgets the kept derivative: the next try_step(system, x, t, dt) evaluates it.
+  void reset() { first_call_ = true; }
+  /// @brief Keeps dxdt as the derivative at the next try_step's state.
+  template <class DerivIn>
+  void initialize(const DerivIn& dxdt) {
+    dxdt_ = dxdt;
+    first_call_ = false;
+  }
+  /// @brief Evaluates and keeps the derivative at (t, x).
+  template <class System>
+  [[gnu::always_inline]] inline void initialize(System system, const state_type& x, time_type t) {
+    fused_detail::call_system(system, x, dxdt_, t);
+    first_call_ = false;
+  }
+  /// @brief Whether a derivative is kept.
+  [[nodiscard]] bool is_initialized() const { return !first_call_; }
+  /// @brief odeint: nothing to resize (fixed-size state).
+  template <class StateType>
+  void adjust_size(const StateType& /*x*/) {}
+  /// @brief The error stepper (its last step's stages serve the dense output).
+  stepper_type& stepper() { return stepper_; }
+  /// @brief The error stepper.
+  const stepper_type& stepper() const { return stepper_; }
+  /// @brief The largest step [s] (0: none).
+  [[nodiscard]] Time max_dt() const { return max_dt_; }
+
+ private:
+  static constexpr int n = int(State::SizeAtCompileTime);
+
+  // odeint's default_error_checker: the same quotients in the same order, their maximum. A NaN
+  // quotient makes the error NaN (NaN > 1 is false: the trial is accepted, and simulate()'s
+  // state check stops the run); odeint's Eigen maximum leaves that case unspecified.
+  [[gnu::always_inline]] inline Value error(const state_type& x_old, const deriv_type& dxdt_old,
+                                            const time_type& dt) const {
+    using std::abs;
+    const Value a_dxdt = a_dxdt_ * abs(dt);
+    Value m(0);
+    for (int e = 0; e < n; ++e) {
+      const Value q = abs(xerr_(e)) /
+                      (eps_abs_ + eps_rel_ * (a_x_ * abs(x_old(e)) + a_dxdt * abs(dxdt_old(e))));
+      if (m == m && !(q <= m)) m = q;  // once NaN, NaN
+    }
+    return m;
+  }
+
+  stepper_type stepper_;
+  Value eps_abs_, eps_rel_, a_x_, a_dxdt_;
+  Time max_dt_;
+  deriv_type dxdt_ = deriv_type::Zero(), dxdtnew_ = deriv_type::Zero();
+  state_type xnew_ = state_type::Zero(), xerr_ = state_type::Zero();
+  bool first_call_ = true;
+};
+
 }  // namespace steppers
 }  // namespace lumbricus
 
 namespace boost::numeric::odeint {
-/// @brief odeint's make_controlled for the fused dopri5: controlled_runge_kutta.
+/// @brief odeint's make_controlled for the fused dopri5: fused_controlled_dopri5.
 template <class State, class Value, class Deriv, class Time>
 struct get_controller<lumbricus::steppers::fused_dopri5<State, Value, Deriv, Time>> {
   /// @brief The controlled stepper type.
-  using type = controlled_runge_kutta<lumbricus::steppers::fused_dopri5<State, Value, Deriv, Time>>;
+  using type = lumbricus::steppers::fused_controlled_dopri5<State, Value, Deriv, Time>;
 };
-/// @brief odeint's make_dense_output for the fused dopri5: dense_output_runge_kutta of the
-/// controlled stepper.
+/// @brief odeint's factory of the controlled fused dopri5 (what make_controlled calls).
+template <class State, class Value, class Deriv, class Time>
+struct controller_factory<lumbricus::steppers::fused_dopri5<State, Value, Deriv, Time>,
+                          lumbricus::steppers::fused_controlled_dopri5<State, Value, Deriv, Time>> {
+  /// @brief The error stepper.
+  using stepper_type = lumbricus::steppers::fused_dopri5<State, Value, Deriv, Time>;
+  /// @brief The controlled stepper.
+  using controller_type = lumbricus::steppers::fused_controlled_dopri5<State, Value, Deriv, Time>;
+  /// @brief From the absolute and relative tolerances.
+  controller_type operator()(Value abs_error, Value rel_error, const stepper_type& stepper) {
+    return controller_type(abs_error, rel_error, Value(1), Value(1), Time(0), stepper);
+  }
+  /// @brief From the tolerances and the largest step max_dt [s].
+  controller_type operator()(Value abs_error, Value rel_error, Time max_dt,
+                             const stepper_type& stepper) {
+    return controller_type(abs_error, rel_error, Value(1), Value(1), max_dt, stepper);
+  }
+};
+/// @brief odeint's make_dense_output for the fused dopri5: dense_output_runge_kutta of
+/// fused_controlled_dopri5.
 template <class State, class Value, class Deriv, class Time>
 struct get_dense_output<lumbricus::steppers::fused_dopri5<State, Value, Deriv, Time>> {
   /// @brief The dense-output stepper type.
   using type = dense_output_runge_kutta<
-      controlled_runge_kutta<lumbricus::steppers::fused_dopri5<State, Value, Deriv, Time>>>;
+      lumbricus::steppers::fused_controlled_dopri5<State, Value, Deriv, Time>>;
+};
+/// @brief odeint's factory of the dense-output fused dopri5 (what make_dense_output calls).
+template <class State, class Value, class Deriv, class Time>
+struct dense_output_factory<lumbricus::steppers::fused_dopri5<State, Value, Deriv, Time>,
+                            dense_output_runge_kutta<lumbricus::steppers::fused_controlled_dopri5<
+                                State, Value, Deriv, Time>>> {
+  /// @brief The error stepper.
+  using stepper_type = lumbricus::steppers::fused_dopri5<State, Value, Deriv, Time>;
+  /// @brief The dense-output stepper.
+  using dense_output_type = dense_output_runge_kutta<
+      lumbricus::steppers::fused_controlled_dopri5<State, Value, Deriv, Time>>;
+  /// @brief From the absolute and relative tolerances.
+  dense_output_type operator()(Value abs_error, Value rel_error, const stepper_type& stepper) {
+    return dense_output_type(
+        controller_factory<stepper_type, typename dense_output_type::controlled_stepper_type>()(
+            abs_error, rel_error, stepper));
+  }
+  /// @brief From the tolerances and the largest step max_dt [s].
+  dense_output_type operator()(Value abs_error, Value rel_error, Time max_dt,
+                               const stepper_type& stepper) {
+    return dense_output_type(
+        controller_factory<stepper_type, typename dense_output_type::controlled_stepper_type>()(
+            abs_error, rel_error, max_dt, stepper));
+  }
 };
 }  // namespace boost::numeric::odeint

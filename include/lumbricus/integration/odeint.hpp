@@ -82,9 +82,12 @@ template <class Model>
 using odeint_fehlberg78 =
     odeint::runge_kutta_fehlberg78<typename Model::state_type, typename Model::scalar_type,
                                    typename Model::state_type, typename Model::scalar_type>;
-/// @brief Controlled (adaptive) dopri5.
+/// @brief Controlled (adaptive) dopri5: the fused one (fused_controlled_dopri5, the same steps
+/// as odeint's controlled_runge_kutta of runge_kutta_dopri5), what make_controlled<dopri5<Model>>
+/// wraps.
 template <class Model>
-using controlled_dopri5 = odeint::controlled_runge_kutta<dopri5<Model>>;
+using controlled_dopri5 =
+    fused_controlled_dopri5<typename Model::state_type, typename Model::scalar_type>;
 /// @brief Dense-output dopri5 (adaptive, interpolates at the observation times).
 template <class Model>
 using dense_dopri5 = odeint::dense_output_runge_kutta<controlled_dopri5<Model>>;

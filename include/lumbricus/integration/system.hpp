@@ -137,6 +137,50 @@ class System {
       detail::derivative_with_load(*model_, x, f, Vector6<scalar_type>(load_(t, x)), t, dxdt);
     }
   }
+
+ private:
+  // Whether this system type can have a fast path at all: a model with uses_lean_kernel() (a
+  // SwimmingModel), a floating-point scalar, an input that returns the model's force_type, no
+  // external load.
+  static constexpr bool fast_path_possible() {
+    if constexpr (!std::is_same_v<Load, NoLoad> || !std::is_floating_point_v<scalar_type>) {
+      return false;
+    } else if constexpr (requires(const Model& m) { m.uses_lean_kernel(); }) {
+      using F = std::decay_t<std::invoke_result_t<const Input&, scalar_type, const state_type&>>;
+      return std::is_same_v<F, typename Model::force_type>;
+    } else {
+      return false;
+    }
+  }
+
+ public:
+  /// @brief Whether fast_path() may stand in for this system now: a swimming model on its lean
+  /// kernel (SwimmingModel::uses_lean_kernel(), which set_current() can change: test it again
+  /// for every step) under an input that returns the model's force_type, without an external
+  /// load. Always false where fast_path() does not exist.
+  [[nodiscard]] bool has_fast_path() const {
+    if constexpr (fast_path_possible()) {
+      return model_->uses_lean_kernel();
+    } else {
+      return false;
+    }
+  }
+  /// @brief A system that computes the same derivative as this one, on the lean kernel without
+  /// testing at every call whether the model takes it: the fused controlled dopri5 tests
+  /// has_fast_path() once per trial and then steps with this, so that no stage joins the lean
+  /// and the other paths. Only valid when has_fast_path() is true.
+  struct FastPath {
+    const System* system;  ///< the system (must outlive this)
+    /// @brief odeint's system signature.
+    [[gnu::always_inline]] inline void operator()(const state_type& x, state_type& dxdt,
+                                                  const scalar_type& t) const {
+      system->model_->derivative_lean(x, system->input_(t, x), dxdt);
+    }
+  };
+  /// @brief This system's fast path (see FastPath; only valid when has_fast_path()). Declared
+  /// only for a system type that can have one (a SwimmingModel with a floating-point scalar, an
+  /// input that returns its force_type, no external load).
+  [[nodiscard]] FastPath fast_path() const requires(fast_path_possible()) { return FastPath{this}; }
   /// @brief The model.
   [[nodiscard]] const Model& model() const { return *model_; }
   /// @brief The input policy.

@@ -17,6 +17,9 @@
 
 namespace lumbricus {
 
+template <class Model, class Input, class Load>
+class System;  // integration/system.hpp: takes derivative_lean() on its fast path
+
 /// @brief A swimming model: the vehicle's equation of motion restricted to the active DOFs.
 ///
 /// The state holds the active velocities **relative to the water**, nu_r = nu - nu_c, with
@@ -303,6 +306,20 @@ class SwimmingModel {
   /// restoring term is zero for every attitude (W = B, r_g W = r_b B; the paper's robot).
   /// Changes with set_current().
   [[nodiscard]] bool uses_lean_kernel() const { return kernel_lean_; }
+
+ private:
+  template <class, class, class>
+  friend class System;
+  // derivative() on the lean kernel without testing kernel_lean_: for a caller that tested
+  // uses_lean_kernel() once for a whole step (System's fast path), so that the step's stages
+  // carry no branch and no join of the lean and the other paths. Only valid when
+  // uses_lean_kernel() is true (floating-point scalars).
+  [[gnu::always_inline]] inline void derivative_lean(const state_type& x, const force_type& f,
+                                                     state_type& dxdt) const {
+    kernel_derivative<true>(x, active_load(f), dxdt);
+  }
+
+ public:
   /// @brief The state derivative without a time: for a model whose current does not vary in
   /// time (none, or constant). @throws simulation_error if the current varies in time.
   void derivative(const state_type& x, const force_type& f, state_type& dxdt) const {
