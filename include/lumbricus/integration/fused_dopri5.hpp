@@ -273,20 +273,19 @@ class fused_controlled_dopri5 {
     // the trial's code; measured (docs/performance.md), that pays for states of up to six
     // elements (every reduced model) and not for the six-DOF ones (Euler slower, quaternion
     // unchanged), which keep the one path.
+    stepper_.reset();  // as odeint's do_step: the error stepper's own kept derivative is stale
     using U = typename boost::numeric::odeint::unwrap_reference<System>::type;
     if constexpr (n <= 6 && requires(const U& u) {
                     { u.has_fast_path() } -> std::convertible_to<bool>;
                     u.fast_path();
                   }) {
       const U& u = system;
-      stepper_.reset();  // as odeint's do_step: the error stepper's own kept derivative is stale
       if (u.has_fast_path()) {
         stepper_.do_step_impl(u.fast_path(), in, dxdt_in, t, out, dxdt_out, dt, xerr_);
       } else {
         stepper_.do_step_impl(system, in, dxdt_in, t, out, dxdt_out, dt, xerr_);
       }
     } else {
-      stepper_.reset();
       stepper_.do_step_impl(system, in, dxdt_in, t, out, dxdt_out, dt, xerr_);
     }
     const Value err = error(in, dxdt_in, dt);
